@@ -11,7 +11,7 @@ add_library(disph_server STATIC ${_disph_server_src})
 target_include_directories(disph_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(disph_server PUBLIC disph_engine Boost::headers SQLite::SQLite3 OpenSSL::Crypto Threads::Threads
-                      PRIVATE disph_warnings valijson)
+                      PRIVATE disph_warnings)
 target_compile_definitions(disph_server PUBLIC BOOST_BEAST_USE_STD_STRING_VIEW)
 
 add_executable(disphd apps/disphd.cpp)

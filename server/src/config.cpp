@@ -2,45 +2,18 @@
 
 #include "disph/server/config_schema_text.hpp"
 
-// GCC 12 reports a false -Wrestrict inside std::string when it inlines valijson's string building (GCC bug 105329).
-#pragma GCC diagnostic ignored "-Wrestrict"
-#include <valijson/adapters/nlohmann_json_adapter.hpp>
-#include <valijson/schema.hpp>
-#include <valijson/schema_parser.hpp>
-#include <valijson/validation_results.hpp>
-#include <valijson/validator.hpp>
+#include "disph/scenario/json_schema.hpp"
 
 #include <fstream>
 #include <stdexcept>
 
 namespace disph::server {
 
-const nlohmann::json& config_schema() {
-    static const nlohmann::json schema = nlohmann::json::parse(detail::config_schema_text);
-    return schema;
-}
-
 namespace {
 
-struct CompiledConfigSchema {
-    valijson::Schema schema;
-    CompiledConfigSchema() {
-        valijson::SchemaParser parser(valijson::SchemaParser::kDraft7);
-        valijson::adapters::NlohmannJsonAdapter adapter(config_schema());
-        parser.populateSchema(adapter, schema);
-    }
-};
-
-const valijson::Schema& compiled_config_schema() {
-    static const CompiledConfigSchema compiled;
-    return compiled.schema;
-}
-
-std::string pointer_of(const std::vector<std::string>& context) {
-    std::string p;
-    for (const auto& e : context)
-        if (e.size() >= 2 && e.front() == '[' && e.back() == ']') p += "/" + e.substr(1, e.size() - 2);
-    return p.empty() ? "/" : p;
+const JsonSchema& compiled_config_schema() {
+    static const JsonSchema schema(nlohmann::json::parse(detail::config_schema_text));
+    return schema;
 }
 
 template <typename T>
@@ -50,15 +23,11 @@ void take(const nlohmann::json& j, const char* key, T& into) {
 
 }  // namespace
 
+const nlohmann::json& config_schema() { return compiled_config_schema().document(); }
+
 void apply_config(Config& c, const nlohmann::json& j) {
-    valijson::Validator validator;
-    valijson::ValidationResults results;
-    valijson::adapters::NlohmannJsonAdapter target(j);
-    if (!validator.validate(compiled_config_schema(), target, &results)) {
-        valijson::ValidationResults::Error e;
-        results.popError(e);
-        throw std::runtime_error(pointer_of(e.context) + ": " + e.description);
-    }
+    if (const auto violation = compiled_config_schema().first_violation(j))
+        throw std::runtime_error((violation->pointer.empty() ? "/" : violation->pointer) + ": " + violation->message);
     take(j, "listen", c.listen);
     if (j.contains("data")) c.data = j.at("data").get<std::string>();
     take(j, "workers", c.workers);

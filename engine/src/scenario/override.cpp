@@ -1,5 +1,5 @@
 // --set overrides: one value of the spec replaced by JSON pointer.
-#include "disph/scenario/scenario.hpp"
+#include "steps.hpp"
 
 namespace disph {
 
@@ -7,11 +7,7 @@ namespace {
 
 using nlohmann::json;
 
-const json* resolve(const json* node) {
-    if (node && node->contains("$ref"))
-        return &scenario_schema().at(json::json_pointer(node->at("$ref").get<std::string>().substr(1)));
-    return node;
-}
+const json* resolve(const json* node) { return node ? &detail::resolve_schema_ref(*node) : nullptr; }
 
 // The schema of the optional object section `key` inside the object described by `node`, if it is one.
 const json* object_section(const json* node, const std::string& key) {

@@ -12,8 +12,8 @@ namespace disph::detail {
 
 // schema_validation.cpp: throws SpecError for the first schema violation.
 void validate_against_schema(const nlohmann::json& spec);
-// RFC 6901 pointer of a valijson context such as {"<root>", "[numerics]", "[cfl]"}.
-std::string context_to_pointer(const std::vector<std::string>& context);
+// A node of the scenario schema, or the definition its "$ref" names.
+const nlohmann::json& resolve_schema_ref(const nlohmann::json& node);
 
 // read.cpp: the typed form of a schema-valid spec, defaults from the C++ structs, vector lengths checked.
 Scenario read_scenario(const nlohmann::json& spec);

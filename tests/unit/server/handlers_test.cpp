@@ -151,8 +151,9 @@ TEST_CASE("Config files are validated against the schema", "[server][config]") {
     REQUIRE(c.workers == 2);
     REQUIRE(c.limits.max_particles == 10);
     REQUIRE(c.timeouts.write_seconds == 5);
-    REQUIRE_THROWS_WITH(apply_config(c, {{"workers", 0}}), Catch::Contains("/workers"));
-    REQUIRE_THROWS_WITH(apply_config(c, {{"colour", 0}}), Catch::Contains("colour"));
+    // The same messages as for scenario specs: pointer, rule, offending value; unknown keys named.
+    REQUIRE_THROWS_WITH(apply_config(c, {{"workers", 0}}), Catch::StartsWith("/workers: ") && Catch::Contains("(value: 0)"));
+    REQUIRE_THROWS_WITH(apply_config(c, {{"colour", 0}}), Catch::Equals("/colour: unknown key 'colour'"));
     REQUIRE_THROWS(apply_config(c, {{"tokens", {{{"name", "x"}, {"sha256", "short"}, {"scopes", {"read"}}}}}}));
     REQUIRE(split_host_port("[::1]:0") == std::pair<std::string, unsigned short>{"::1", 0});
     REQUIRE_THROWS(split_host_port("localhost"));

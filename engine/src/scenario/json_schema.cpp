@@ -1,0 +1,149 @@
+// valijson behind JsonSchema: the first error turned into a pointer and a readable message.
+#include "disph/scenario/json_schema.hpp"
+
+// GCC 12 reports a false -Wrestrict inside std::string when it inlines valijson's string building (GCC bug 105329).
+#pragma GCC diagnostic ignored "-Wrestrict"
+#include <valijson/adapters/nlohmann_json_adapter.hpp>
+#include <valijson/schema.hpp>
+#include <valijson/schema_parser.hpp>
+#include <valijson/validation_results.hpp>
+#include <valijson/validator.hpp>
+
+#include <regex>
+#include <string_view>
+#include <vector>
+
+namespace disph {
+
+struct JsonSchema::Compiled {
+    valijson::Schema schema;
+};
+
+namespace {
+
+std::string escape_token(std::string_view token) {
+    std::string out;
+    for (char c : token) {
+        if (c == '~') out += "~0";
+        else if (c == '/') out += "~1";
+        else out += c;
+    }
+    return out;
+}
+
+// The property names and indices of a valijson context such as {"<root>", "[numerics]", "[cfl]"}.
+std::vector<std::string> context_tokens(const std::vector<std::string>& context) {
+    std::vector<std::string> tokens;
+    for (const auto& element : context)
+        if (element.size() >= 2 && element.front() == '[' && element.back() == ']')
+            tokens.push_back(element.substr(1, element.size() - 2));
+    return tokens;
+}
+
+std::string pointer_of(const std::vector<std::string>& tokens) {
+    std::string pointer;
+    for (const auto& token : tokens) pointer += "/" + escape_token(token);
+    return pointer;
+}
+
+// The quoted name at the end of valijson's "... 'name'." messages for unknown and missing keys.
+std::string quoted_key(const std::string& message) {
+    const auto close = message.rfind('\'');
+    if (close == std::string::npos || close == 0) return {};
+    const auto open = message.rfind('\'', close - 1);
+    return open == std::string::npos ? std::string{} : message.substr(open + 1, close - open - 1);
+}
+
+bool starts_with(const std::string& s, std::string_view prefix) { return s.rfind(prefix, 0) == 0; }
+
+// valijson prints limits with std::to_string ("1.000000"): drop the trailing zeros.
+std::string tidy_numbers(const std::string& message) {
+    static const std::regex fixed(R"(\d+\.\d+)");
+    std::string out;
+    std::size_t last = 0;
+    for (auto it = std::sregex_iterator(message.begin(), message.end(), fixed); it != std::sregex_iterator(); ++it) {
+        std::string number = it->str();
+        number.erase(number.find_last_not_of('0') + 1);
+        if (number.back() == '.') number.pop_back();
+        out += message.substr(last, static_cast<std::size_t>(it->position()) - last) + number;
+        last = static_cast<std::size_t>(it->position() + it->length());
+    }
+    return out + message.substr(last);
+}
+
+std::string shown(const nlohmann::json& value) {
+    std::string text = value.dump();
+    if (text.size() > 60) text = text.substr(0, 57) + "...";
+    return text;
+}
+
+}  // namespace
+
+JsonSchema::JsonSchema(nlohmann::json schema) : schema_(std::move(schema)), compiled_(std::make_unique<Compiled>()) {
+    valijson::SchemaParser parser(valijson::SchemaParser::kDraft7);
+    valijson::adapters::NlohmannJsonAdapter adapter(schema_);
+    parser.populateSchema(adapter, compiled_->schema);
+}
+
+JsonSchema::~JsonSchema() = default;
+
+const nlohmann::json& JsonSchema::resolve(const nlohmann::json& node) const {
+    if (!node.is_object() || !node.contains("$ref")) return node;
+    return schema_.at(nlohmann::json::json_pointer(node.at("$ref").get<std::string>().substr(1)));
+}
+
+namespace {
+
+// The "enum" list the schema gives for the value at `tokens`, searching every branch; null if none.
+nlohmann::json enum_at(const JsonSchema& schema, const nlohmann::json& schema_node, const std::vector<std::string>& tokens,
+                       std::size_t depth) {
+    const nlohmann::json& node = schema.resolve(schema_node);
+    if (!node.is_object()) return {};
+    if (depth == tokens.size()) return node.value("enum", nlohmann::json());
+    std::vector<const nlohmann::json*> next;
+    if (node.contains("properties") && node.at("properties").contains(tokens[depth])) next.push_back(&node.at("properties").at(tokens[depth]));
+    if (node.contains("items")) next.push_back(&node.at("items"));
+    for (const auto& found : next)
+        if (auto e = enum_at(schema, *found, tokens, depth + 1); !e.is_null()) return e;
+    for (const char* branch : {"then", "else"})
+        if (node.contains(branch))
+            if (auto e = enum_at(schema, node.at(branch), tokens, depth); !e.is_null()) return e;
+    for (const auto& sub : node.value("allOf", nlohmann::json::array()))
+        if (auto e = enum_at(schema, sub, tokens, depth); !e.is_null()) return e;
+    return {};
+}
+
+}  // namespace
+
+std::optional<JsonSchema::Violation> JsonSchema::first_violation(const nlohmann::json& instance) const {
+    valijson::Validator validator;
+    valijson::ValidationResults results;
+    valijson::adapters::NlohmannJsonAdapter target(instance);
+    if (validator.validate(compiled_->schema, target, &results)) return std::nullopt;
+
+    valijson::ValidationResults::Error error;
+    results.popError(error);
+    const std::vector<std::string> tokens = context_tokens(error.context);
+    Violation v{pointer_of(tokens), error.description};
+    if (starts_with(v.message, "Object contains a property that could not be validated")) {
+        const std::string key = quoted_key(v.message);
+        v.pointer += "/" + escape_token(key);
+        v.message = "unknown key '" + key + "'";
+    } else if (starts_with(v.message, "Missing required property")) {
+        const std::string key = quoted_key(v.message);
+        v.pointer += "/" + escape_token(key);
+        v.message = "missing required key '" + key + "'";
+    } else {
+        v.message = tidy_numbers(v.message);
+        if (starts_with(v.message, "Failed to match against any enum values"))
+            if (const auto allowed = enum_at(*this, schema_, tokens, 0); allowed.is_array()) {
+                v.message = "must be one of";
+                for (std::size_t i = 0; i < allowed.size(); ++i) v.message += (i ? ", " : " ") + allowed[i].dump();
+            }
+        if (const nlohmann::json::json_pointer where(v.pointer); instance.contains(where))
+            v.message += " (value: " + shown(instance.at(where)) + ")";
+    }
+    return v;
+}
+
+}  // namespace disph
