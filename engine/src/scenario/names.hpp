@@ -24,6 +24,8 @@ inline constexpr NameTable<kernels::KernelType, 4> kernel_names{{{kernels::Kerne
                                                                  {kernels::KernelType::wendland_c6, "wendland-c6"}}};
 inline constexpr NameTable<NumericsSpec::SmoothingLength, 2> smoothing_length_names{
     {{NumericsSpec::SmoothingLength::adaptive, "adaptive"}, {NumericsSpec::SmoothingLength::fixed, "fixed"}}};
+inline constexpr NameTable<PhysicsSpec::ViscousStress, 2> viscous_stress_names{
+    {{PhysicsSpec::ViscousStress::laplacian, "laplacian"}, {PhysicsSpec::ViscousStress::full, "full"}}};
 inline constexpr NameTable<RegionSpec::Lattice, 3> lattice_names{{{RegionSpec::Lattice::cubic, "cubic"},
                                                                   {RegionSpec::Lattice::hexagonal, "hexagonal"},
                                                                   {RegionSpec::Lattice::face_centred, "face-centred"}}};

@@ -59,6 +59,7 @@ json physics(const PhysicsSpec& p, int dim) {
             {"artificial_viscosity",
              {{"enabled", p.artificial_viscosity}, {"alpha", p.av_alpha}, {"beta", p.av_beta}, {"balsara", p.balsara}}},
             {"viscosity", p.viscosity},
+            {"viscous_stress", name_of(viscous_stress_names, p.viscous_stress)},
             {"conduction", p.conduction},
             {"isothermal", p.isothermal}};
 }

@@ -133,6 +133,7 @@ PhysicsSpec read_physics(const json& j, int dim) {
         read(*it, "balsara", p.balsara);
     }
     read(j, "viscosity", p.viscosity);
+    read_enum(j, "viscous_stress", viscous_stress_names, p.viscous_stress);
     read(j, "conduction", p.conduction);
     read(j, "isothermal", p.isothermal);
     return p;

@@ -358,12 +358,14 @@ void Simulation<Dim>::transport() {
         using Kernel = decltype(K);
         if (sc_.numerics.laplacian_normalisation)
             hydro::laplacian_moment_pass<Dim, Kernel>(p_, neighbors_, box_, laplacian_moment_);
-        if (viscous && conducts())
-            hydro::transport_pass<Dim, Kernel, true, true>(p_, neighbors_, box_, f, transport_heat_);
-        else if (viscous)
-            hydro::transport_pass<Dim, Kernel, true, false>(p_, neighbors_, box_, f, transport_heat_);
-        else
-            hydro::transport_pass<Dim, Kernel, false, true>(p_, neighbors_, box_, f, transport_heat_);
+        const auto pass = [&]<hydro::ViscousOperator Viscous>() {
+            if (conducts()) hydro::transport_pass<Dim, Kernel, Viscous, true>(p_, neighbors_, box_, f, transport_heat_);
+            else hydro::transport_pass<Dim, Kernel, Viscous, false>(p_, neighbors_, box_, f, transport_heat_);
+        };
+        using Op = hydro::ViscousOperator;
+        if (!viscous) pass.template operator()<Op::none>();
+        else if (sc_.physics.viscous_stress == PhysicsSpec::ViscousStress::full) pass.template operator()<Op::full_stress>();
+        else pass.template operator()<Op::laplacian>();
     });
 }
 
@@ -409,8 +411,11 @@ void Simulation<Dim>::evaluate() {
 
 template <int Dim>
 TimeStep Simulation<Dim>::next_timestep(double t_next, Limiter clip_reason) const {
+    // The full stress diffuses compression with η + (ζ + (1 − 2/D)η) = 3η, three times the shear rate: its
+    // step is a third (the discrete spectral radius is 2.5–2.8 times the Laplacian's at h = 1.3–2 Δx).
+    const double viscous_stiffness = sc_.physics.viscous_stress == PhysicsSpec::ViscousStress::full ? 3.0 : 1.0;
     const DiffusionLimits diff{sc_.physics.viscosity ? eta_.data() : nullptr, conducts() ? kappa_.data() : nullptr,
-                               sc_.numerics.viscous_factor, sc_.numerics.conduction_factor,
+                               sc_.numerics.viscous_factor / viscous_stiffness, sc_.numerics.conduction_factor,
                                sc_.numerics.inertia_factor};
     TimeStep ts = stable_timestep(p_, sc_.numerics.cfl, sc_.numerics.force_factor, diff);
     if (!(ts.dt > 0.0) || !std::isfinite(ts.dt))

@@ -50,7 +50,9 @@ Setup<Dim> random_liquid(std::size_t n, std::size_t n_wall, std::uint32_t seed) 
     return s;
 }
 
-template <int Dim, bool Viscous, bool Conduct>
+using hydro::ViscousOperator;
+
+template <int Dim, ViscousOperator Viscous, bool Conduct>
 std::vector<double> run_pass(Setup<Dim>& s) {
     auto& p = s.p;
     for (auto& a : p.a) a = Vec<Dim>{};
@@ -88,20 +90,25 @@ TEMPLATE_TEST_CASE_SIG("The kernel's discrete second moment: 0.974 on the square
 
 TEMPLATE_TEST_CASE_SIG("Viscous work on the particles equals the viscous heating, and momentum is conserved",
                        "[hydro][transport]", ((int Dim), Dim), 2, 3) {
-    Setup<Dim> s = random_liquid<Dim>(Dim == 2 ? 400 : 1000, 0, 3);
-    const std::vector<double> heat = run_pass<Dim, true, false>(s);
-    double work = 0.0, heating = 0.0, scale = 0.0;
-    Vec<Dim> momentum{};
-    for (std::size_t i = 0; i < s.p.n_fluid; ++i) {
-        work += s.p.m[i] * dot(s.p.v[i], s.p.a[i]);
-        heating += heat[i];
-        scale += s.p.m[i] * norm(s.p.a[i]);
-        momentum += s.p.a[i] * s.p.m[i];
-        CHECK(heat[i] >= 0.0);  // every pair heats both partners
-    }
-    CHECK(work < 0.0);
-    CHECK(std::abs(work + heating) < 1e-13 * std::abs(work));  // dE_kin/dt + dE_th/dt = 0 (semi-discrete)
-    CHECK(norm(momentum) < 1e-13 * scale);
+    const auto check = [](auto op) {
+        constexpr ViscousOperator Op = decltype(op)::value;
+        Setup<Dim> s = random_liquid<Dim>(Dim == 2 ? 400 : 1000, 0, 3);
+        const std::vector<double> heat = run_pass<Dim, Op, false>(s);
+        double work = 0.0, heating = 0.0, scale = 0.0;
+        Vec<Dim> momentum{};
+        for (std::size_t i = 0; i < s.p.n_fluid; ++i) {
+            work += s.p.m[i] * dot(s.p.v[i], s.p.a[i]);
+            heating += heat[i];
+            scale += s.p.m[i] * norm(s.p.a[i]);
+            momentum += s.p.a[i] * s.p.m[i];
+            CHECK(heat[i] >= 0.0);  // every pair heats both partners
+        }
+        CHECK(work < 0.0);
+        CHECK(std::abs(work + heating) < 1e-13 * std::abs(work));  // dE_kin/dt + dE_th/dt = 0 (semi-discrete)
+        CHECK(norm(momentum) < 1e-13 * scale);
+    };
+    check(std::integral_constant<ViscousOperator, ViscousOperator::laplacian>{});
+    check(std::integral_constant<ViscousOperator, ViscousOperator::full_stress>{});
 }
 
 TEMPLATE_TEST_CASE_SIG("Conduction only moves heat; adiabatic wall particles exchange none",
@@ -109,7 +116,7 @@ TEMPLATE_TEST_CASE_SIG("Conduction only moves heat; adiabatic wall particles exc
     const std::size_t n = Dim == 2 ? 400 : 1000;
     for (const std::size_t n_wall : {std::size_t{0}, n / 4}) {
         Setup<Dim> s = random_liquid<Dim>(n, n_wall, 5);
-        const std::vector<double> heat = run_pass<Dim, false, true>(s);
+        const std::vector<double> heat = run_pass<Dim, ViscousOperator::none, true>(s);
         double total = 0.0, scale = 0.0;
         for (const double q : heat) {
             total += q;
@@ -121,7 +128,7 @@ TEMPLATE_TEST_CASE_SIG("Conduction only moves heat; adiabatic wall particles exc
         for (auto& a : s.p.a) CHECK(norm(a) == 0.0);  // conduction alone leaves the velocities alone
         if (n_wall > 0) {
             for (auto& f : s.isothermal) f = 1;  // isothermal walls do pass heat
-            const std::vector<double> iso = run_pass<Dim, false, true>(s);
+            const std::vector<double> iso = run_pass<Dim, ViscousOperator::none, true>(s);
             double net = 0.0;
             for (const double q : iso) net += q;
             CHECK(std::abs(net) > 1e-6 * scale);

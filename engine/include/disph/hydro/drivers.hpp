@@ -77,14 +77,14 @@ void laplacian_moment_pass(const Particles<Dim>& p, const NeighborList<Dim>& nl,
 
 // Adds the viscous acceleration to p.a (after force_pass) and writes m_i c_V,i dT_i/dt of the
 // transport terms to heat [W].
-template <int Dim, class Kernel, bool Viscous, bool Conduct>
+template <int Dim, class Kernel, ViscousOperator Viscous, bool Conduct>
 void transport_pass(Particles<Dim>& p, const NeighborList<Dim>& nl, const Box<Dim>& box, const TransportView<Dim>& f,
                     std::vector<double>& heat) {
     const auto n = static_cast<Index>(p.n_fluid);
 #pragma omp parallel for schedule(dynamic, 256)
     for (Index i = 0; i < n; ++i) {
         const TransportSums<Dim> s = transport_sums<Dim, Kernel, Viscous, Conduct>(i, nl.of(i), f, box);
-        if constexpr (Viscous) p.a[i] += s.accel;
+        if constexpr (Viscous != ViscousOperator::none) p.a[i] += s.accel;
         heat[i] = s.heat;
     }
 }

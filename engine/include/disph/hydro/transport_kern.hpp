@@ -1,5 +1,6 @@
-// Per-particle sums of the transport terms: physical viscosity (Morris et al. 1997, physics.md §4.1) and
-// heat conduction (Cleary & Monaghan 1999, physics.md §4.2), both in DISPH volume form ΔV = Y/p = m/ρ.
+// Per-particle sums of the transport terms: physical viscosity (Morris et al. 1997, physics.md §4.1, or the
+// central full-stress form) and heat conduction (Cleary & Monaghan 1999, physics.md §4.2), both in DISPH
+// volume form ΔV = Y/p = m/ρ.
 #pragma once
 
 #include "disph/core/box.hpp"
@@ -15,6 +16,12 @@ namespace disph::hydro {
 // Read-only fields of the transport pass. eta and k hold fluid particles only: a wall particle takes the
 // viscosity of its fluid partner (the wall continues the fluid), and its partner's conductivity on an
 // isothermal wall or zero on an adiabatic one, which makes the harmonic mean and so the flux vanish.
+// Which viscous operator the pass discretises (chosen once per run from /physics/viscous_stress).
+//   laplacian:   ∇·(η∇v) (Morris): exact for a uniform η and ∇·v = 0, drops ∇η·(∇v)ᵀ at a viscosity jump.
+//   full_stress: ∇·[η(∇v + ∇vᵀ)] + ∇[(ζ − 2η/D)∇·v] with the bulk viscosity ζ = (1 + 2/D)η, i.e. the
+//                whole Navier–Stokes stress for variable η (docs/physics.md, "Full-stress viscosity").
+enum class ViscousOperator { none, laplacian, full_stress };
+
 template <int Dim>
 struct TransportView {
     const Vec<Dim>* x;
@@ -77,13 +84,17 @@ inline double twice_harmonic_mean(double a, double b) {
 // The heating coefficient is half the momentum one, so Σ_i m_i v_i·a_i + Σ_i m_i c_V dT_i/dt = 0 over
 // fluid pairs (METHOD.md §2, physics.md (1.8)). With the normalisation every pair term is divided by
 // (N_i + N_j)/2 (N_j = N_i for a wall partner), which keeps the pair symmetric and so both identities.
-template <int Dim, class Kernel, bool Viscous, bool Conduct>
+// The full-stress operator replaces v_ij by the central (D + 2)(v_ij·e_ij)e_ij, e_ij = x_ij/|x_ij|
+// (Español & Revenga 2003 with ζ = (1 + 2/D)η; the 4th kernel moment is 1/(D + 2) of the 2nd), and |v_ij|²
+// in the heating by (D + 2)(v_ij·e_ij)²: a central pair force, so angular momentum is conserved as well,
+// and a rigid rotation (v_ij ⊥ x_ij) is exactly force- and heat-free.
+template <int Dim, class Kernel, ViscousOperator Viscous, bool Conduct>
 TransportSums<Dim> transport_sums(Index i, std::span<const Index> js, const TransportView<Dim>& f,
                                   const Box<Dim>& box) {
     const double hi = f.h[i];
     const auto si = Kernel::scale(hi);
     const double dVi = f.m[i] / f.rho[i];
-    const double eta_i = Viscous ? f.eta[i] : 0.0;
+    const double eta_i = Viscous != ViscousOperator::none ? f.eta[i] : 0.0;
     const double k_i = Conduct ? f.k[i] : 0.0;
     TransportSums<Dim> s;
     const MinimumImage<Dim> image = box.minimum_image();
@@ -97,11 +108,17 @@ TransportSums<Dim> transport_sums(Index i, std::span<const Index> js, const Tran
         const bool wall = static_cast<std::size_t>(j) >= f.n_fluid;
         const double N = 0.5 * (f.moment[i] + (wall ? f.moment[i] : f.moment[j]));
         const double c = dVi * (f.m[j] / f.rho[j]) * pair_F<Kernel>(r, hi, hj, si) / N;  // ΔV_i ΔV_j F_ij / N_ij
-        if constexpr (Viscous) {
+        if constexpr (Viscous != ViscousOperator::none) {
             const double eta = twice_harmonic_mean(eta_i, wall ? eta_i : f.eta[j]);
             const Vec<Dim> vij = f.v[i] - f.v[j];
-            s.accel += vij * (c * eta);
-            s.heat -= 0.5 * c * eta * norm2(vij);
+            if constexpr (Viscous == ViscousOperator::laplacian) {
+                s.accel += vij * (c * eta);
+                s.heat -= 0.5 * c * eta * norm2(vij);
+            } else {
+                const double v_along = dot(vij, xij) / r;  // v_ij·e_ij
+                s.accel += xij * (c * eta * (Dim + 2) * v_along / r);
+                s.heat -= 0.5 * c * eta * (Dim + 2) * v_along * v_along;
+            }
         }
         if constexpr (Conduct) {
             const double k_j = wall ? (f.isothermal[static_cast<std::size_t>(j) - f.n_fluid] ? k_i : 0.0) : f.k[j];

@@ -89,7 +89,9 @@ struct PhysicsSpec {
     bool artificial_viscosity = true;
     double av_alpha = 1.0, av_beta = 2.0;
     bool balsara = true;
-    bool viscosity = false;                // physical (Morris) viscosity
+    bool viscosity = false;                // physical viscosity
+    // laplacian: Morris ∇·(η∇v); full: ∇·[η(∇v + ∇vᵀ)] plus the bulk term (docs/physics.md)
+    enum class ViscousStress { laplacian, full } viscous_stress = ViscousStress::laplacian;
     bool conduction = false;               // Cleary–Monaghan heat conduction
     bool isothermal = false;               // hold every particle's temperature fixed (dT/dt = 0)
 };
