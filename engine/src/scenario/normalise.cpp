@@ -38,7 +38,7 @@ json region(const RegionSpec& r, int dim) {
     const json pressure = r.hydrostatic ? json{{"hydrostatic", {{"pressure", r.hydrostatic->pressure}, {"height", r.hydrostatic->height}}}}
                                         : field(r.pressure);
     const json temperature = r.adiabatic ? json{{"adiabatic", {{"temperature", *r.adiabatic}}}} : field(r.temperature);
-    return {{"material", r.material}, {"shape", shape(r.shape, dim)}, {"spacing", r.spacing},
+    return {{"material", r.material}, {"shape", shape(r.shape, dim)}, {"spacing", r.spacing_in_spec},
             {"lattice", name_of(lattice_names, r.lattice)}, {"pressure", pressure},
             {"temperature", temperature}, {"velocity", velocity}};
 }
@@ -64,20 +64,23 @@ json physics(const PhysicsSpec& p, int dim) {
 }
 
 json numerics(const NumericsSpec& n) {
-    return {{"scheme", name_of(scheme_names, n.scheme)},
-            {"wall_correction", n.wall_correction},
-            {"kernel", name_of(kernel_names, n.kernel)},
-            {"h_factor", n.h_factor},
-            {"smoothing_length", name_of(smoothing_length_names, n.smoothing_length)},
-            {"cfl", n.cfl},
-            {"force_factor", n.force_factor},
-            {"viscous_factor", n.viscous_factor},
-            {"conduction_factor", n.conduction_factor},
-            {"inertia_factor", n.inertia_factor},
-            {"laplacian_normalisation", n.laplacian_normalisation},
-            {"iteration", {{"tolerance", n.iteration_tolerance}, {"max_iterations", n.iteration_max}}},
-            {"pressure_floor", n.pressure_floor},
-            {"neighbor_skin", n.neighbor_skin}};
+    json j = {{"resolution_factor", n.resolution_factor},
+              {"scheme", name_of(scheme_names, n.scheme)},
+              {"wall_correction", n.wall_correction},
+              {"kernel", name_of(kernel_names, n.kernel)},
+              {"h_factor", n.h_factor},
+              {"smoothing_length", name_of(smoothing_length_names, n.smoothing_length)},
+              {"cfl", n.cfl},
+              {"force_factor", n.force_factor},
+              {"viscous_factor", n.viscous_factor},
+              {"conduction_factor", n.conduction_factor},
+              {"inertia_factor", n.inertia_factor},
+              {"laplacian_normalisation", n.laplacian_normalisation},
+              {"iteration", {{"tolerance", n.iteration_tolerance}, {"max_iterations", n.iteration_max}}},
+              {"pressure_floor", n.pressure_floor},
+              {"neighbor_skin", n.neighbor_skin}};
+    if (!n.preset.empty()) j["preset"] = n.preset;
+    return j;
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
 // The typed Scenario from a schema-valid spec; absent keys keep the defaults of the C++ structs.
+#include "disph/scenario/presets.hpp"
 #include "names.hpp"
 #include "steps.hpp"
 
@@ -73,7 +74,7 @@ RegionSpec read_region(const json& j, int dim, double top, const std::string& po
     RegionSpec r;
     r.material = j.at("material").get<std::string>();
     r.shape = read_shape(j.at("shape"), dim, at(pointer, "shape"));
-    r.spacing = j.at("spacing").get<double>();
+    r.spacing_in_spec = j.at("spacing").get<double>();
     read_enum(j, "lattice", lattice_names, r.lattice);
     if (const json& P = j.at("pressure"); P.is_object()) {
         const json& h = P.at("hydrostatic");
@@ -138,8 +139,23 @@ PhysicsSpec read_physics(const json& j, int dim) {
     return p;
 }
 
+// A preset fills in its keys first; keys the spec gives are read after it and win.
+void apply_preset(const json& j, NumericsSpec& n) {
+    const auto it = j.find("preset");
+    if (it == j.end()) return;
+    n.preset = it->get<std::string>();
+    const Preset* p = find_preset(n.preset);
+    if (!p) throw std::logic_error("scenario: no preset spelled '" + n.preset + "'");  // the schema lists them
+    n.resolution_factor = p->resolution_factor;
+    n.kernel = p->kernel;
+    n.h_factor = p->h_factor;
+    n.cfl = p->cfl;
+}
+
 NumericsSpec read_numerics(const json& j) {
     NumericsSpec n;
+    apply_preset(j, n);
+    read(j, "resolution_factor", n.resolution_factor);
     read_enum(j, "scheme", scheme_names, n.scheme);
     read(j, "wall_correction", n.wall_correction);
     read_enum(j, "kernel", kernel_names, n.kernel);
@@ -203,6 +219,7 @@ Scenario read_scenario(const json& spec) {
     s.boundaries = read_boundaries(spec.at("boundaries"), dim);
     s.physics = read_physics(section(spec, "physics"), dim);
     s.numerics = read_numerics(section(spec, "numerics"));
+    for (auto& r : s.regions) r.spacing = r.spacing_in_spec * s.numerics.resolution_factor;
     s.output = read_output(section(spec, "output"));
     s.stop = read_stop(spec.at("stop"));
     return s;

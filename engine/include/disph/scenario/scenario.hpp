@@ -62,7 +62,8 @@ struct RegionSpec {
     std::string material;
     int material_index = 0;
     ShapeSpec shape;
-    double spacing = 0.0;                  // lattice spacing Δx [m]
+    double spacing = 0.0;                  // lattice spacing Δx [m]: the spec's value times /numerics/resolution_factor
+    double spacing_in_spec = 0.0;          // /regions/i/spacing as written [m] (the normal form keeps it)
     enum class Lattice { cubic, hexagonal, face_centred } lattice = Lattice::cubic;
     FieldSpec pressure, temperature;       // initial P [Pa], T [K]; density follows from the EOS
     std::optional<ColumnReference> hydrostatic;  // P from dp/dz = ρ(p, T) g_z through the column (replaces pressure)
@@ -95,6 +96,8 @@ struct PhysicsSpec {
 };
 
 struct NumericsSpec {
+    std::string preset;                    // /numerics/preset (presets.hpp); empty: none
+    double resolution_factor = 1.0;        // multiplies every region's spacing
     Scheme scheme = Scheme::disph_smoothed;
     bool wall_correction = true;           // Shepard-corrected markers (METHOD.md §3); false: plain kernel sums
     kernels::KernelType kernel = kernels::KernelType::wendland_c2;
