@@ -28,6 +28,12 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${DISPH_SCHEMA_FI
 file(READ ${DISPH_SCHEMA_FILE} DISPH_SCHEMA_TEXT)
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/src/scenario/schema_text.hpp.in
                ${CMAKE_CURRENT_BINARY_DIR}/generated/disph/scenario/schema_text.hpp @ONLY)
+# The fitted cost model of disph-run --estimate (bench/cost_model/fit.py writes it).
+set(DISPH_COST_MODEL_FILE ${CMAKE_CURRENT_SOURCE_DIR}/data/cost-model.json)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${DISPH_COST_MODEL_FILE})
+file(READ ${DISPH_COST_MODEL_FILE} DISPH_COST_MODEL_TEXT)
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/src/sim/cost_model_text.hpp.in
+               ${CMAKE_CURRENT_BINARY_DIR}/generated/disph/sim/cost_model_text.hpp @ONLY)
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/src/version.hpp.in
                ${CMAKE_CURRENT_BINARY_DIR}/generated/disph/version.hpp @ONLY)
 

@@ -23,6 +23,7 @@ disph_unit_tests(neighbors disph_neighbors)
 disph_unit_tests(io disph_io HDF5::HDF5)
 disph_unit_tests(scenario disph_scenario)
 disph_unit_tests(hydro disph_engine)
+disph_unit_tests(sim disph_engine)
 disph_unit_tests(support)
 
 file(GLOB DISPH_VERIFICATION_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/verification/*.cpp)

@@ -1,5 +1,6 @@
 // disph-run: runs one scenario spec with the engine alone (ARCHITECTURE.md, contract — disph-run).
 #include "disph/scenario/scenario.hpp"
+#include "disph/sim/estimate.hpp"
 #include "disph/sim/runner.hpp"
 #include "disph/version.hpp"
 
@@ -65,20 +66,27 @@ int main(int argc, char** argv) {
     std::string spec_path, out_dir, restart;
     std::vector<std::string> sets;
     int threads = 0;
-    bool quiet = false;
+    bool quiet = false, estimate = false;
     app.add_option("SPEC", spec_path, "scenario spec (JSON, see schemas/scenario.schema.json)")->required();
-    app.add_option("--out", out_dir, "output directory")->required();
+    auto* out_option = app.add_option("--out", out_dir, "output directory (required unless --estimate)");
     app.add_option("--set", sets, "override one value by JSON pointer, e.g. --set /numerics/scheme=disph-raw")
         ->take_all();
     app.add_option("--threads", threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
     app.add_option("--restart", restart, "continue from a snapshot written by an earlier run");
     app.add_flag("--quiet", quiet, "no progress lines on stderr");
+    app.add_flag("--estimate", estimate,
+                 "print the predicted particles, steps, memory and time as JSON and exit without running")
+        ->excludes(out_option);
     app.set_version_flag("--version", disph::code_version);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
         std::cerr << "disph-run: error: " << e.what() << " (see --help)\n";
+        return exit_bad_input;
+    }
+    if (!estimate && out_dir.empty()) {
+        std::cerr << "disph-run: error: --out is required (see --help)\n";
         return exit_bad_input;
     }
 
@@ -90,6 +98,19 @@ int main(int argc, char** argv) {
     } catch (const std::exception& e) {
         std::cerr << "disph-run: error: " << e.what() << '\n';
         return exit_bad_input;
+    }
+
+    if (estimate) {
+        try {
+            std::cout << disph::to_json(disph::estimate_run(sc, threads)).dump(2) << '\n';
+        } catch (const disph::SpecError& e) {
+            std::cerr << "disph-run: error: " << e.what() << '\n';
+            return exit_bad_input;
+        } catch (const std::exception& e) {  // the initial state cannot be evaluated (SimulationError)
+            std::cerr << "disph-run: error: initial state: " << e.what() << '\n';
+            return exit_run_failed;
+        }
+        return 0;
     }
 
     disph::RunOptions opt;

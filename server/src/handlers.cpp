@@ -5,6 +5,7 @@
 #include "disph/server/http_range.hpp"
 #include "disph/server/problem.hpp"
 #include "disph/server/submission.hpp"
+#include "disph/sim/estimate.hpp"
 #include "disph/version.hpp"
 
 #include <algorithm>
@@ -316,9 +317,17 @@ Response post_validate(Context& ctx, const Request& req, const Params&) {
     auto checked = check_submission(req, ctx.config.limits);
     if (auto* p = std::get_if<Problem>(&checked)) return to_response(*p);
     const auto& spec = std::get<CheckedSpec>(checked);
+    nlohmann::json estimate;
+    try {
+        estimate = to_json(estimate_run(parse_scenario(spec.normalised), ctx.config.threads_per_job));
+    } catch (const std::exception& e) {  // the initial state cannot be evaluated: the job would fail at its start
+        return to_response(problem(422, "invalid-scenario", "Scenario failed validation",
+                                   std::string("initial state: ") + e.what()));
+    }
     return json_response(200, {{"scenario", spec.normalised},
                                {"particles", {{"fluid", spec.n_fluid}, {"wall", spec.n_wall}}},
-                               {"memory_bytes", spec.memory_bytes}});
+                               {"memory_bytes", spec.memory_bytes},
+                               {"estimate", estimate}});
 }
 
 Response get_scenario_schema(Context&, const Request&, const Params&) {

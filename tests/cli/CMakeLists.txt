@@ -3,3 +3,7 @@ add_test(NAME cli.disph_run_contract
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/disph_run_contract.sh $<TARGET_FILE:disph-run> ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/work)
 set_tests_properties(cli.disph_run_contract PROPERTIES LABELS "cli" TIMEOUT 300)
+add_test(NAME cli.disph_run_estimate
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/disph_run_estimate.sh $<TARGET_FILE:disph-run> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/work-estimate)
+set_tests_properties(cli.disph_run_estimate PROPERTIES LABELS "cli" TIMEOUT 120)

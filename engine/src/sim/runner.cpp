@@ -26,18 +26,6 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-std::vector<double> output_times(const Scenario& sc) {
-    std::vector<double> t = sc.output.times;
-    if (sc.output.interval > 0.0 && sc.stop.time > 0.0) {
-        const auto n = static_cast<long>(std::floor(sc.stop.time / sc.output.interval + 1e-9));
-        for (long k = 1; k <= n; ++k) t.push_back(static_cast<double>(k) * sc.output.interval);
-    }
-    if (sc.stop.time > 0.0) t.push_back(sc.stop.time);
-    std::sort(t.begin(), t.end());
-    t.erase(std::unique(t.begin(), t.end(), [](double a, double b) { return std::abs(a - b) <= 1e-12 * std::max(1.0, std::abs(b)); }), t.end());
-    return t;
-}
-
 std::string snapshot_name(int index) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "snapshot_%04d.hdf5", index);
@@ -52,14 +40,6 @@ std::vector<fs::path> existing_snapshots(const fs::path& dir) {
     }
     std::sort(out.begin(), out.end());
     return out;
-}
-
-template <int Dim>
-Particles<Dim> initial_fluid(const Scenario& sc) {
-    if (!sc.initial_conditions) return build_fluid<Dim>(sc, make_materials(sc));
-    Particles<Dim> p = io::read_snapshot<Dim>(*sc.initial_conditions);
-    p.resize(p.n_fluid);  // walls come from the scenario
-    return p;
 }
 
 template <int Dim>
@@ -214,6 +194,29 @@ class Run {
 };
 
 }  // namespace
+
+std::vector<double> output_times(const Scenario& sc) {
+    std::vector<double> t = sc.output.times;
+    if (sc.output.interval > 0.0 && sc.stop.time > 0.0) {
+        const auto n = static_cast<long>(std::floor(sc.stop.time / sc.output.interval + 1e-9));
+        for (long k = 1; k <= n; ++k) t.push_back(static_cast<double>(k) * sc.output.interval);
+    }
+    if (sc.stop.time > 0.0) t.push_back(sc.stop.time);
+    std::sort(t.begin(), t.end());
+    t.erase(std::unique(t.begin(), t.end(), [](double a, double b) { return std::abs(a - b) <= 1e-12 * std::max(1.0, std::abs(b)); }), t.end());
+    return t;
+}
+
+template <int Dim>
+Particles<Dim> initial_fluid(const Scenario& sc) {
+    if (!sc.initial_conditions) return build_fluid<Dim>(sc, make_materials(sc));
+    Particles<Dim> p = io::read_snapshot<Dim>(*sc.initial_conditions);
+    p.resize(p.n_fluid);  // walls come from the scenario
+    return p;
+}
+
+template Particles<2> initial_fluid<2>(const Scenario&);
+template Particles<3> initial_fluid<3>(const Scenario&);
 
 std::string format_progress(const Progress& p) {
     std::ostringstream os;

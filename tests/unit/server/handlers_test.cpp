@@ -2,6 +2,7 @@
 #include "disph/server/crypto.hpp"
 #include "disph/scenario/scenario.hpp"
 #include "disph/server/job_runner.hpp"
+#include "disph/sim/estimate.hpp"
 #include "disph/sim/runner.hpp"
 #include "server_fixture.hpp"
 
@@ -201,4 +202,21 @@ TEST_CASE("A job resumes from the snapshots a crashed attempt left: records them
     REQUIRE(diag["rows"].size() == 7);   // steps 0..6, each once
     const std::string log = f.call("GET", "/v1/jobs/" + id + "/log").body;
     REQUIRE(log.find("resuming from snapshot_0001.hdf5") != std::string::npos);
+}
+
+TEST_CASE("POST /v1/validate returns the run's estimate: exact particle count, steps, memory, time", "[server][handlers]") {
+    test::Fixture f("validate-estimate");
+    const Response r = f.post_json("/v1/validate", test::tiny_spec(7));
+    REQUIRE(r.status == 200);
+    const auto v = body_of(r);
+    const auto& e = v.at("estimate");
+    CHECK(e["particles"]["fluid"] == 100);
+    CHECK(e["particles"]["wall"] == 60);
+    CHECK(e["steps"] == 7);  // /stop/steps, no stop time
+    CHECK(e["particle_steps"] == 700.0);
+    CHECK(e["limiter"] == "cfl");
+    CHECK(e["memory_bytes"].get<double>() > 0.0);
+    CHECK(e["wall_seconds"].get<double>() > 0.0);
+    CHECK(e["cost_per_particle_step"].get<double>() > 0.0);
+    CHECK(e["model_version"] == disph::cost_model().at("version"));
 }

@@ -1,6 +1,7 @@
 // Runs a scenario to its stop condition, writing snapshots, diagnostics.csv and run.json (disph-run contract).
 #pragma once
 
+#include "disph/core/particles.hpp"
 #include "disph/scenario/scenario.hpp"
 
 #include <cstdint>
@@ -47,6 +48,13 @@ struct RunResult {
 };
 
 RunResult run_scenario(const Scenario& sc, const RunOptions& opt);
+
+// The times a run lands on exactly: the listed outputs, every output interval, and /stop/time; sorted, unique.
+std::vector<double> output_times(const Scenario& sc);
+
+// The fluid particles a run starts from: the scenario's regions, or its initial-conditions file without walls.
+template <int Dim>
+Particles<Dim> initial_fluid(const Scenario& sc);
 
 // One human-readable progress line: step, t/t_end, dt and its limiter, updates/s, ETA.
 std::string format_progress(const Progress& p);

@@ -1,0 +1,153 @@
+#!/usr/bin/python3
+"""Checks `disph-run --estimate` on scenes the cost model was not fitted to (fit.py uses only the uniform-
+pressure boxes at rest): runs each to completion on one thread, compares the predicted particles, steps,
+CPU and wall time and peak memory with the measured ones (CPU time and peak RSS from os.wait4's rusage),
+and writes docs/cost-model.md and docs/cost-model.csv.
+
+    /usr/bin/python3 bench/cost_model/check.py [--disph-run build/disph-run] [--repeat 2]
+"""
+
+import argparse
+import csv
+import json
+import os
+import platform
+import time
+
+from measure import DEFAULT_EXE, ROOT, best_of, estimate, measure, median, shell_line
+
+HELD_OUT = [
+    ("hydrostatic column 2-D", "hydrostatic-column-2d.json", []),
+    ("hydrostatic column 2-D, disph-iterative", "hydrostatic-column-2d.json",
+     ["/numerics/scheme=disph-iterative", "/stop/time=60"]),
+    ("RTI iron-silicate 2-D (viscosity, conduction)", "rti-iron-silicate-2d.json", ["/stop/time=50"]),
+    ("RTI iron-silicate 2-D, SSPH", "rti-iron-silicate-2d.json", ["/numerics/scheme=ssph", "/stop/time=20"]),
+    ("RTI iron-silicate 3-D (viscosity, conduction)", "rti-iron-silicate-3d.json", ["/stop/time=6"]),
+    ("Sod 2-D (shock: dt changes)", "sod-2d.json", []),
+    ("pressure-equilibrium square 2-D", "square-2d.json", ["/stop/time=1"]),
+    ("square 2-D, cubic spline, h = 1.6 dx", "square-2d.json",
+     ["/numerics/kernel=cubic-spline", "/numerics/h_factor=1.6", "/stop/time=1"]),
+    ("uniform pressure 2-D, preset fine", "uniform-pressure-2d.json", ["/numerics/preset=fine", "/stop/time=0.2"]),
+    ("uniform pressure 3-D, preset draft", "uniform-pressure-3d.json", ["/numerics/preset=draft"]),
+    ("uniform pressure 3-D, viscosity", "uniform-pressure-3d.json",
+     ["/physics/isothermal=false", "/physics/viscosity=true", "/materials/0/viscosity=1e3", "/stop/time=0.05"]),
+]
+QUANTITIES = [("steps", "steps"), ("cpu_seconds", "CPU time"), ("wall_seconds", "wall time"),
+              ("memory_bytes", "peak memory")]
+
+
+def relative_error(predicted, measured):
+    return predicted / measured - 1.0
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--disph-run", default=DEFAULT_EXE)
+    ap.add_argument("--repeat", type=int, default=2)
+    ap.add_argument("--out", default=os.path.join(ROOT, "docs", "cost-model.md"))
+    ap.add_argument("--csv", default=os.path.join(ROOT, "docs", "cost-model.csv"))
+    args = ap.parse_args()
+    exe = args.disph_run
+    with open(os.path.join(ROOT, "engine", "data", "cost-model.json")) as f:
+        model = json.load(f)
+
+    rows = []
+    for name, spec, sets in HELD_OUT:
+        est = estimate(exe, spec, sets)
+        if est["model_version"] != model["version"]:
+            raise SystemExit("disph-run embeds cost model '%s', engine/data/cost-model.json is '%s': rebuild it" % (
+                est["model_version"], model["version"]))
+        run = best_of(args.repeat, lambda: measure(exe, spec, sets))
+        r = run["run"]
+        if (r["particles"]["fluid"], r["particles"]["wall"]) != (est["particles"]["fluid"], est["particles"]["wall"]):
+            raise SystemExit("%s: particle count %s, estimate %s" % (name, r["particles"], est["particles"]))
+        measured = {"steps": r["steps"], "cpu_seconds": run["cpu"], "wall_seconds": run["wall"],
+                    "memory_bytes": run["rss"]}
+        row = {"scene": name, "command": shell_line(spec, sets, 1, ["--out", "OUT"]),
+               "fluid": est["particles"]["fluid"], "wall": est["particles"]["wall"],
+               "neighbors": est["features"]["neighbors"], "limiter": est["limiter"]}
+        for key, _ in QUANTITIES:
+            row[key + "_predicted"] = est[key]
+            row[key + "_measured"] = measured[key]
+            row[key + "_error"] = relative_error(est[key], measured[key])
+        row["stepping_cost_us_predicted"] = 1e6 * est["cost_per_particle_step"]
+        rows.append(row)
+        print("%-48s steps %6d/%6d  CPU %7.2f/%7.2f s  RSS %5.1f/%5.1f MB" % (
+            name, est["steps"], r["steps"], est["cpu_seconds"], run["cpu"], est["memory_bytes"] / 1e6,
+            run["rss"] / 1e6), flush=True)
+
+    keys = list(rows[0].keys())
+    with open(args.csv, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=keys)
+        w.writeheader()
+        for row in rows:
+            w.writerow({k: ("%.6g" % v if isinstance(v, float) else v) for k, v in row.items()})
+    write_report(args, model, rows)
+
+
+def pct(x):
+    return "%+.0f %%" % (100 * x)
+
+
+def write_report(args, model, rows):
+    L = ["# Cost estimates before a run: the model and its prediction error", "",
+         "`disph-run --estimate SPEC [--set ...] [--threads N]` and `POST /v1/validate` (under `estimate`) predict "
+         "a run without running it. The scene is built and evaluated once (neighbour list, walls, density, EOS, "
+         "forces), which gives the exact particle count and the initial stable time step with all its limiters "
+         "(CFL, force, viscous, conduction). Steps = the steps to `/stop/time` at that step, landing on every "
+         "output time, or `/stop/steps`. Time = set-up + snapshots + particle-steps × cost per particle-step / "
+         "threads, the cost from the fitted model below. Memory = a + b N per dimension (N = fluid + wall "
+         "particles).", "",
+         "## Model", "",
+         "Fitted by `bench/cost_model/fit.py` (%s; %s) to %d calibration scenes, all uniform-pressure boxes at "
+         "rest (2-D and 3-D, three resolutions, kernels, h/Δx from 1.0 to 1.7, schemes, terms, with and "
+         "without walls), written to `engine/data/cost-model.json` and compiled into the engine. Calibration "
+         "data: `docs/cost-model-calibration.csv`. Cost per fluid particle-step, CPU seconds on one thread, with "
+         "n the neighbour-list pairs per fluid particle:" % (
+             model["version"], model["provenance"]["machine"], model["provenance"]["calibration_scenes"]), "",
+         "    c = c_p + n (c_n + c_η [viscosity] + c_k [conduction] + c_AV [artificial viscosity]"
+         " + c_① [disph-iterative] + c_w N_wall/N_fluid)", "",
+         "| coefficient | 2-D | 3-D |", "|---|---|---|"]
+    for key in model["cost_seconds"]["2"]:
+        L.append("| `%s` [ns] | %.3g | %.3g |" % (key, 1e9 * model["cost_seconds"]["2"][key],
+                                                 1e9 * model["cost_seconds"]["3"][key]))
+    s = model["setup_seconds"]
+    L += ["", "Set-up: %.3g s + %.3g µs per particle + %.3g µs per particle and snapshot. Memory: 2-D %.1f MB + "
+          "%.0f B per particle, 3-D %.1f MB + %.0f B per particle. Threads: %s." % (
+              s["base"], 1e6 * s["per_particle"], 1e6 * s["per_particle_snapshot"],
+              model["memory_bytes"]["2"]["base"] / 1e6, model["memory_bytes"]["2"]["per_particle"],
+              model["memory_bytes"]["3"]["base"] / 1e6, model["memory_bytes"]["3"]["per_particle"],
+              model["provenance"]["thread_scaling"]),
+          "On the calibration scenes the fitted cost per particle-step is off by %.0f %% (median), %.0f %% "
+          "(worst)." % (100 * model["provenance"]["cost_relative_error"]["median"],
+                        100 * model["provenance"]["cost_relative_error"]["max"]), "",
+          "## Prediction error on scenes the model was not fitted to", "",
+          "Generated by `bench/cost_model/check.py`; reproduce with", "",
+          "    /usr/bin/python3 bench/cost_model/check.py --repeat %d" % args.repeat, "",
+          "Each scene runs to completion on one thread (best CPU time of %d). Machine: %s, %d cores shared with "
+          "other jobs, %s. Error = predicted / measured − 1. Per-scene data and commands: `docs/cost-model.csv`." % (
+              args.repeat, platform.machine(), os.cpu_count(), time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())),
+          "", "| quantity | median \\|error\\| | worst error | worst scene |", "|---|---|---|---|"]
+    for key, label in QUANTITIES:
+        errs = [(abs(r[key + "_error"]), r[key + "_error"], r["scene"]) for r in rows]
+        worst = max(errs)
+        L.append("| %s | %.1f %% | %s | %s |" % (label, 100 * median([e[0] for e in errs]), pct(worst[1]), worst[2]))
+    L += ["", "Particle counts: predicted exactly in every scene (the estimate builds the scene; check.py stops "
+          "otherwise).", "",
+          "| scene | particles (fluid + wall) | n | steps pred. / meas. | CPU s pred. / meas. | wall s pred. / meas. "
+          "| memory MB pred. / meas. |", "|---|---|---|---|---|---|---|"]
+    for r in rows:
+        L.append("| %s | %d + %d | %.1f | %d / %d (%s) | %.2f / %.2f (%s) | %.2f / %.2f (%s) | %.1f / %.1f (%s) |" % (
+            r["scene"], r["fluid"], r["wall"], r["neighbors"], r["steps_predicted"], r["steps_measured"],
+            pct(r["steps_error"]), r["cpu_seconds_predicted"], r["cpu_seconds_measured"], pct(r["cpu_seconds_error"]),
+            r["wall_seconds_predicted"], r["wall_seconds_measured"], pct(r["wall_seconds_error"]),
+            r["memory_bytes_predicted"] / 1e6, r["memory_bytes_measured"] / 1e6, pct(r["memory_bytes_error"])))
+    L += ["", "Commands (from the repository root; `OUT` any directory):", ""]
+    L += ["    " + r["command"] for r in rows]
+    L.append("")
+    with open(args.out, "w") as f:
+        f.write("\n".join(L))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,53 @@
+// A run's size and cost before it runs: particles, steps, memory and time from the built initial state and
+// the fitted cost model engine/data/cost-model.json (docs/cost-model.md).
+#pragma once
+
+#include "disph/scenario/scenario.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <string>
+
+namespace disph {
+
+// What the cost of one particle-step depends on, as seen on the built initial state.
+struct CostFeatures {
+    int dimension = 2;
+    double neighbors = 0.0;        // neighbour-list pairs per fluid particle (with the Verlet skin)
+    double wall_ratio = 0.0;       // wall particles per fluid particle
+    bool viscosity = false, conduction = false, artificial_viscosity = false;
+    bool iterative = false;        // disph-iterative pays its fixed-point iterations (≈ one per step once warm)
+};
+
+struct Estimate {
+    std::uint64_t n_fluid = 0, n_wall = 0;
+    double dt = 0.0;               // the initial stable time step [s]
+    std::string limiter;           // and its limiting criterion
+    std::uint64_t steps = 0;       // to /stop/time at the initial dt (landing on every output time), or /stop/steps
+    double particle_steps = 0.0;   // n_fluid × steps
+    CostFeatures features;
+    double cost_per_particle_step = 0.0;  // CPU seconds on one thread
+    double cpu_seconds = 0.0;      // set-up, snapshots and stepping, all threads together
+    double wall_seconds = 0.0;     // set-up plus stepping on `threads` threads
+    int threads = 1;
+    std::uint64_t memory_bytes = 0;  // peak resident memory of disph-run
+    std::string model_version;
+};
+
+// The cost model's coefficients, read once from the embedded engine/data/cost-model.json.
+const nlohmann::json& cost_model();
+
+// CPU seconds per fluid particle-step on one thread.
+double cost_per_particle_step(const nlohmann::json& model, const CostFeatures& f);
+
+// Builds the scene and its initial state (one evaluation, no step) and predicts the run on `threads` threads
+// (0: the OpenMP default). Throws SpecError or SimulationError like the run itself would at its start.
+Estimate estimate_run(const Scenario& sc, int threads);
+
+// Steps a run takes from t = 0 at a constant step dt, landing on every output time (runner.hpp).
+std::uint64_t steps_at_constant_dt(const Scenario& sc, double dt);
+
+nlohmann::json to_json(const Estimate& e);
+
+}  // namespace disph

@@ -1,0 +1,120 @@
+// Predicting a run before it runs: the scene is built and evaluated once, the cost model does the rest.
+#include "disph/sim/estimate.hpp"
+
+#include "disph/sim/cost_model_text.hpp"
+#include "disph/sim/runner.hpp"
+#include "disph/sim/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace disph {
+namespace {
+
+int effective_threads(int threads) {
+#ifdef _OPENMP
+    return threads > 0 ? threads : omp_get_max_threads();
+#else
+    (void)threads;
+    return 1;
+#endif
+}
+
+template <int Dim>
+Estimate estimate_in(const Scenario& sc) {
+    const Simulation<Dim> sim(sc, initial_fluid<Dim>(sc));
+    const auto& p = sim.particles();
+    Estimate e;
+    e.n_fluid = p.n_fluid;
+    e.n_wall = p.n_wall();
+    const TimeStep ts = sim.next_timestep(std::numeric_limits<double>::infinity(), Limiter::output);
+    e.dt = ts.dt;
+    e.limiter = to_string(ts.limiter);
+    const double n = static_cast<double>(std::max<std::size_t>(p.n_fluid, 1));
+    e.features.dimension = Dim;
+    e.features.neighbors = static_cast<double>(sim.neighbor_pairs()) / n;
+    e.features.wall_ratio = static_cast<double>(e.n_wall) / n;
+    e.features.viscosity = sc.physics.viscosity;
+    e.features.conduction = sc.physics.conduction;
+    e.features.artificial_viscosity = sc.physics.artificial_viscosity;
+    e.features.iterative = sc.numerics.scheme == Scheme::disph_iterative;
+    return e;
+}
+
+double coefficient(const nlohmann::json& section, const char* key) { return section.at(key).get<double>(); }
+
+}  // namespace
+
+const nlohmann::json& cost_model() {
+    static const nlohmann::json model = nlohmann::json::parse(detail::cost_model_text);
+    return model;
+}
+
+// c = c_p + n_ngb (c_n + c_η [η] + c_k [k] + c_AV [AV] + c_① [①] + c_w N_wall/N_fluid), coefficients per dimension
+double cost_per_particle_step(const nlohmann::json& model, const CostFeatures& f) {
+    const nlohmann::json& c = model.at("cost_seconds").at(std::to_string(f.dimension));
+    const double per_neighbor = coefficient(c, "per_neighbor") +
+                                (f.viscosity ? coefficient(c, "per_neighbor_viscosity") : 0.0) +
+                                (f.conduction ? coefficient(c, "per_neighbor_conduction") : 0.0) +
+                                (f.artificial_viscosity ? coefficient(c, "per_neighbor_artificial_viscosity") : 0.0) +
+                                (f.iterative ? coefficient(c, "per_neighbor_iterative") : 0.0) +
+                                f.wall_ratio * coefficient(c, "per_neighbor_wall");
+    return coefficient(c, "per_particle") + f.neighbors * per_neighbor;
+}
+
+std::uint64_t steps_at_constant_dt(const Scenario& sc, double dt) {
+    if (!(sc.stop.time > 0.0)) return sc.stop.steps;
+    double steps = 0.0, t = 0.0;
+    for (const double t_out : output_times(sc)) {
+        steps += std::ceil((t_out - t) / dt);  // the runner clips the step that would pass t_out
+        t = t_out;
+    }
+    const double limit = sc.stop.steps > 0 ? static_cast<double>(sc.stop.steps) : std::numeric_limits<double>::max();
+    return static_cast<std::uint64_t>(std::min(steps, limit));
+}
+
+Estimate estimate_run(const Scenario& sc, int threads) {
+    Estimate e = sc.dimension == 2 ? estimate_in<2>(sc) : estimate_in<3>(sc);
+    const nlohmann::json& model = cost_model();
+    e.model_version = model.at("version").get<std::string>();
+    e.threads = effective_threads(threads);
+    e.steps = steps_at_constant_dt(sc, e.dt);
+    e.particle_steps = static_cast<double>(e.n_fluid) * static_cast<double>(e.steps);
+    e.cost_per_particle_step = cost_per_particle_step(model, e.features);
+    const double n_all = static_cast<double>(e.n_fluid + e.n_wall);
+    const nlohmann::json& setup = model.at("setup_seconds");
+    const double snapshots = static_cast<double>(sc.stop.time > 0.0 ? output_times(sc).size() + 1 : 2);  // with t = 0
+    const double setup_seconds = coefficient(setup, "base") + coefficient(setup, "per_particle") * n_all +
+                                 coefficient(setup, "per_particle_snapshot") * n_all * snapshots;
+    const double stepping = e.particle_steps * e.cost_per_particle_step;
+    e.cpu_seconds = setup_seconds + stepping;
+    e.wall_seconds = setup_seconds + stepping / (e.threads * model.at("parallel_efficiency").get<double>());
+    const nlohmann::json& memory = model.at("memory_bytes").at(std::to_string(sc.dimension));
+    e.memory_bytes = static_cast<std::uint64_t>(std::llround(coefficient(memory, "base") + coefficient(memory, "per_particle") * n_all));
+    return e;
+}
+
+nlohmann::json to_json(const Estimate& e) {
+    const CostFeatures& f = e.features;
+    return {{"particles", {{"fluid", e.n_fluid}, {"wall", e.n_wall}}},
+            {"dt", e.dt},
+            {"limiter", e.limiter},
+            {"steps", e.steps},
+            {"particle_steps", e.particle_steps},
+            {"memory_bytes", e.memory_bytes},
+            {"cost_per_particle_step", e.cost_per_particle_step},
+            {"cpu_seconds", e.cpu_seconds},
+            {"wall_seconds", e.wall_seconds},
+            {"threads", e.threads},
+            {"features", {{"dimension", f.dimension}, {"neighbors", f.neighbors}, {"wall_ratio", f.wall_ratio},
+                          {"viscosity", f.viscosity}, {"conduction", f.conduction},
+                          {"artificial_viscosity", f.artificial_viscosity}, {"iterative", f.iterative}}},
+            {"model_version", e.model_version}};
+}
+
+}  // namespace disph

@@ -1,0 +1,73 @@
+#include "disph/scenario/scenario.hpp"
+#include "disph/sim/estimate.hpp"
+#include "disph/sim/runner.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+using namespace disph;
+using nlohmann::json;
+
+namespace {
+
+json example(const std::string& file, const std::vector<std::string>& sets) {
+    std::ifstream in(std::string(DISPH_SOURCE_DIR) + "/schemas/examples/" + file);
+    json spec = json::parse(in);
+    for (const auto& s : sets) apply_override(spec, s);
+    return spec;
+}
+
+}  // namespace
+
+TEST_CASE("Estimate: steps at a constant dt land on every output time like the runner", "[sim][estimate]") {
+    Scenario sc = parse_scenario(example("uniform-pressure-2d.json", {"/stop/time=1", "/output/interval=0",
+                                                                      "/output/times=[0.5]"}));
+    CHECK(steps_at_constant_dt(sc, 0.3) == 4);   // [0, 0.5]: 0.3 + 0.2 (clipped); [0.5, 1]: the same
+    CHECK(steps_at_constant_dt(sc, 0.25) == 4);  // exact multiples: no extra step
+    sc.stop.steps = 3;
+    CHECK(steps_at_constant_dt(sc, 0.3) == 3);   // the step limit comes first
+    sc.stop.time = 0.0;
+    CHECK(steps_at_constant_dt(sc, 0.3) == 3);   // only a step limit
+}
+
+TEST_CASE("Estimate: exact particle count and, at rest, the run's step count", "[sim][estimate]") {
+    // The 2-D iron box at rest: dt = C h / c_s stays constant to rounding, so the prediction must be the run's
+    // count to within one step (an output time that falls within rounding of a step boundary).
+    const Scenario sc = parse_scenario(example("uniform-pressure-2d.json", {"/regions/0/spacing=100", "/stop/time=0.2",
+                                                                            "/output/interval=0.05"}));
+    const Estimate e = estimate_run(sc, 1);
+    const auto dir = std::filesystem::temp_directory_path() / "disph-estimate-test";
+    std::filesystem::remove_all(dir);
+    RunOptions opt;
+    opt.out_dir = dir;
+    opt.threads = 1;
+    const RunResult r = run_scenario(sc, opt);
+    REQUIRE(r.ok());
+    CHECK(e.n_fluid == r.n_fluid);
+    CHECK(e.n_wall == r.n_wall);
+    CHECK(e.steps > 20);
+    CHECK(std::llabs(static_cast<long long>(e.steps) - static_cast<long long>(r.steps)) <= 1);
+    CHECK(e.particle_steps == static_cast<double>(e.n_fluid * e.steps));
+    CHECK(e.limiter == "cfl");
+    std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("Estimate: a term switched on costs more, the resolution factor scales the particles", "[sim][estimate]") {
+    const std::vector<std::string> base = {"/regions/0/spacing=100", "/physics/isothermal=false"};
+    const Estimate plain = estimate_run(parse_scenario(example("uniform-pressure-2d.json", base)), 1);
+    auto with = base;
+    with.insert(with.end(), {"/physics/viscosity=true", "/materials/0/viscosity=1e3"});
+    const Estimate viscous = estimate_run(parse_scenario(example("uniform-pressure-2d.json", with)), 1);
+    CHECK(viscous.cost_per_particle_step > plain.cost_per_particle_step);
+    CHECK(viscous.features.viscosity);
+    with = base;
+    with.push_back("/numerics/resolution_factor=0.5");
+    const Estimate fine = estimate_run(parse_scenario(example("uniform-pressure-2d.json", with)), 1);
+    CHECK(fine.n_fluid == 4 * plain.n_fluid);
+    CHECK(fine.memory_bytes > plain.memory_bytes);
+    const Estimate two = estimate_run(parse_scenario(example("uniform-pressure-2d.json", base)), 2);
+    CHECK(two.wall_seconds < plain.wall_seconds);
+    CHECK(two.cpu_seconds == plain.cpu_seconds);
+}
