@@ -4,7 +4,8 @@ engine/data/cost-model.json (compiled into the engine) and docs/cost-model-calib
 
 Cost per fluid particle-step (CPU seconds, one thread), with n = neighbour-list pairs per fluid particle,
 one set of coefficients per dimension D:
-    c = c_p + n (c_n + c_eta [viscosity] + c_k [conduction] + c_AV [AV] + c_1 [disph-iterative] + c_w N_wall / N_fluid)
+    c = c_p + n (c_n + c_eta [viscosity] + c_k [conduction] + c_AV [AV] + c_h [adaptive h] + c_1 [disph-iterative]
+                 + c_w N_wall / N_fluid)
 measured per scene as (CPU(S steps) - CPU(1 step)) / (N_fluid (S - 1)), so set-up and snapshots cancel.
 Set-up and snapshots: CPU = s_0 + N (s_1 + s_snap n_snapshots) over the 1-step runs and runs with ten
 extra snapshots. Peak memory: RSS = a_D + b_D N per dimension. N = fluid + wall particles. The features
@@ -30,6 +31,7 @@ BASE = ["/physics/isothermal=false", "/output/interval=0", "/stop/time=1e9"]
 VISC = ["/physics/viscosity=true", "/materials/0/viscosity=1e3"]
 COND = ["/physics/conduction=true", "/materials/0/conductivity=1e3"]
 DRAFT = ["/numerics/resolution_factor=2"]
+ADAPTIVE = ["/numerics/smoothing_length=adaptive"]
 CALIBRATION = [
     ("2-D", UP2, []),
     ("2-D SSPH", UP2, ["/numerics/scheme=ssph"]),
@@ -44,6 +46,8 @@ CALIBRATION = [
     ("2-D cubic spline", UP2, ["/numerics/kernel=cubic-spline"]),
     ("2-D Wendland C4", UP2, ["/numerics/kernel=wendland-c4"]),
     ("2-D periodic, no walls", UP2, ['/boundaries/y="periodic"']),
+    ("2-D adaptive h", UP2, ADAPTIVE),
+    ("2-D fine, adaptive h, no walls", UP2, ADAPTIVE + ["/numerics/resolution_factor=0.5", '/boundaries/y="periodic"']),
     ("2-D coarse", UP2, DRAFT),
     ("2-D fine", UP2, ["/numerics/resolution_factor=0.5"]),
     ("2-D fine, viscosity", UP2, ["/numerics/resolution_factor=0.5"] + VISC),
@@ -55,6 +59,8 @@ CALIBRATION = [
     ("3-D coarse, h = 1.0 dx", UP3, DRAFT + ["/numerics/h_factor=1.0"]),
     ("3-D coarse, AV off", UP3, DRAFT + ["/physics/artificial_viscosity/enabled=false"]),
     ("3-D coarse, SSPH", UP3, DRAFT + ["/numerics/scheme=ssph"]),
+    ("3-D coarse, adaptive h", UP3, DRAFT + ADAPTIVE),
+    ("3-D, adaptive h", UP3, ADAPTIVE),
     ("3-D coarse, viscosity + conduction", UP3, DRAFT + VISC + COND),
     ("3-D coarse, h = 1.6 dx", UP3, DRAFT + ["/numerics/h_factor=1.6"]),
     ("3-D coarse, periodic, no walls", UP3, DRAFT + ['/boundaries/z="periodic"']),
@@ -69,6 +75,7 @@ COST_TERMS = [
     ("per_neighbor_viscosity", lambda f: f["neighbors"] * f["viscosity"]),
     ("per_neighbor_conduction", lambda f: f["neighbors"] * f["conduction"]),
     ("per_neighbor_artificial_viscosity", lambda f: f["neighbors"] * f["artificial_viscosity"]),
+    ("per_neighbor_adaptive_h", lambda f: f["neighbors"] * f["adaptive_h"]),
     ("per_neighbor_iterative", lambda f: f["neighbors"] * f["iterative"]),
     ("per_neighbor_wall", lambda f: f["neighbors"] * f["wall_ratio"]),
 ]
@@ -149,7 +156,8 @@ def main():
         "version": "fit " + stamp,
         "provenance": {
             "command": "/usr/bin/python3 bench/cost_model/fit.py --repeat %d" % args.repeat,
-            "machine": "%s, %s, %d cores (one thread used)" % (cpu_model(), platform.machine(), os.cpu_count()),
+            "machine": "%s, %s, %d cores (one thread used; load average %.1f at the end)" % (
+                cpu_model(), platform.machine(), os.cpu_count(), os.getloadavg()[0]),
             "calibration_scenes": len(scenes),
             "cost_relative_error": {"median": round(median(rel), 4), "max": round(max(rel), 4)},
             "thread_scaling": "assumed ideal (parallel_efficiency 1): not measured on this shared machine",

@@ -42,6 +42,7 @@ Estimate estimate_in(const Scenario& sc) {
     e.features.viscosity = sc.physics.viscosity;
     e.features.conduction = sc.physics.conduction;
     e.features.artificial_viscosity = sc.physics.artificial_viscosity;
+    e.features.adaptive_h = sc.numerics.smoothing_length == NumericsSpec::SmoothingLength::adaptive;
     e.features.iterative = sc.numerics.scheme == Scheme::disph_iterative;
     return e;
 }
@@ -55,13 +56,15 @@ const nlohmann::json& cost_model() {
     return model;
 }
 
-// c = c_p + n_ngb (c_n + c_η [η] + c_k [k] + c_AV [AV] + c_① [①] + c_w N_wall/N_fluid), coefficients per dimension
+// c = c_p + n_ngb (c_n + c_η [η] + c_k [k] + c_AV [AV] + c_h [adaptive h] + c_① [①] + c_w N_wall/N_fluid),
+// coefficients per dimension
 double cost_per_particle_step(const nlohmann::json& model, const CostFeatures& f) {
     const nlohmann::json& c = model.at("cost_seconds").at(std::to_string(f.dimension));
     const double per_neighbor = coefficient(c, "per_neighbor") +
                                 (f.viscosity ? coefficient(c, "per_neighbor_viscosity") : 0.0) +
                                 (f.conduction ? coefficient(c, "per_neighbor_conduction") : 0.0) +
                                 (f.artificial_viscosity ? coefficient(c, "per_neighbor_artificial_viscosity") : 0.0) +
+                                (f.adaptive_h ? coefficient(c, "per_neighbor_adaptive_h") : 0.0) +
                                 (f.iterative ? coefficient(c, "per_neighbor_iterative") : 0.0) +
                                 f.wall_ratio * coefficient(c, "per_neighbor_wall");
     return coefficient(c, "per_particle") + f.neighbors * per_neighbor;
@@ -113,7 +116,8 @@ nlohmann::json to_json(const Estimate& e) {
             {"threads", e.threads},
             {"features", {{"dimension", f.dimension}, {"neighbors", f.neighbors}, {"wall_ratio", f.wall_ratio},
                           {"viscosity", f.viscosity}, {"conduction", f.conduction},
-                          {"artificial_viscosity", f.artificial_viscosity}, {"iterative", f.iterative}}},
+                          {"artificial_viscosity", f.artificial_viscosity}, {"adaptive_h", f.adaptive_h},
+                          {"iterative", f.iterative}}},
             {"model_version", e.model_version}};
 }
 

@@ -17,6 +17,7 @@ struct CostFeatures {
     double neighbors = 0.0;        // neighbour-list pairs per fluid particle (with the Verlet skin)
     double wall_ratio = 0.0;       // wall particles per fluid particle
     bool viscosity = false, conduction = false, artificial_viscosity = false;
+    bool adaptive_h = false;       // Newton iterations on h each step
     bool iterative = false;        // disph-iterative pays its fixed-point iterations (≈ one per step once warm)
 };
 
