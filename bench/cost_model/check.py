@@ -34,8 +34,20 @@ HELD_OUT = [
     ("uniform pressure 3-D, viscosity", "uniform-pressure-3d.json",
      ["/physics/isothermal=false", "/physics/viscosity=true", "/materials/0/viscosity=1e3", "/stop/time=0.05"]),
 ]
-QUANTITIES = [("steps", "steps"), ("cpu_seconds", "CPU time"), ("wall_seconds", "wall time"),
-              ("memory_bytes", "peak memory")]
+QUANTITIES = [("steps", "steps"), ("cpu_seconds", "CPU time"), ("cpu_seconds_at_speed", "CPU time at the machine's speed"),
+              ("wall_seconds", "wall time"), ("memory_bytes", "peak memory")]
+# A calibration scene (fit.py's "2-D") run next to each held-out scene: its measured over its predicted stepping
+# cost is how much slower the shared machine was at that moment than when the model was fitted.
+REFERENCE = ("uniform-pressure-2d.json", ["/physics/isothermal=false", "/output/interval=0", "/stop/time=1e9"], 1000)
+
+
+def machine_slowdown(exe, repeat):
+    spec, sets, steps = REFERENCE
+    predicted = estimate(exe, spec, sets)["cost_per_particle_step"]
+    one = best_of(repeat, lambda: measure(exe, spec, sets + ["/stop/steps=1"]))
+    many = best_of(repeat, lambda: measure(exe, spec, sets + ["/stop/steps=%d" % steps]))
+    n = many["run"]["particles"]["fluid"]
+    return (many["cpu"] - one["cpu"]) / (n * (steps - 1)) / predicted
 
 
 def relative_error(predicted, measured):
@@ -64,8 +76,10 @@ def main():
         r = run["run"]
         if (r["particles"]["fluid"], r["particles"]["wall"]) != (est["particles"]["fluid"], est["particles"]["wall"]):
             raise SystemExit("%s: particle count %s, estimate %s" % (name, r["particles"], est["particles"]))
-        measured = {"steps": r["steps"], "cpu_seconds": run["cpu"], "wall_seconds": run["wall"],
-                    "memory_bytes": run["rss"]}
+        slowdown = machine_slowdown(exe, args.repeat)
+        est["cpu_seconds_at_speed"] = est["cpu_seconds"] * slowdown
+        measured = {"steps": r["steps"], "cpu_seconds": run["cpu"], "cpu_seconds_at_speed": run["cpu"],
+                    "wall_seconds": run["wall"], "memory_bytes": run["rss"]}
         row = {"scene": name, "command": shell_line(spec, sets, 1, ["--out", "OUT"]),
                "fluid": est["particles"]["fluid"], "wall": est["particles"]["wall"],
                "neighbors": est["features"]["neighbors"], "limiter": est["limiter"]}
@@ -74,6 +88,7 @@ def main():
             row[key + "_measured"] = measured[key]
             row[key + "_error"] = relative_error(est[key], measured[key])
         row["stepping_cost_us_predicted"] = 1e6 * est["cost_per_particle_step"]
+        row["machine_slowdown"] = slowdown
         rows.append(row)
         print("%-48s steps %6d/%6d  CPU %7.2f/%7.2f s  RSS %5.1f/%5.1f MB" % (
             name, est["steps"], r["steps"], est["cpu_seconds"], run["cpu"], est["memory_bytes"] / 1e6,
@@ -109,12 +124,13 @@ def write_report(args, model, rows):
          "data: `docs/cost-model-calibration.csv`. Cost per fluid particle-step, CPU seconds on one thread, with "
          "n the neighbour-list pairs per fluid particle:" % (
              model["version"], model["provenance"]["machine"], model["provenance"]["calibration_scenes"]), "",
-         "    c = c_p + n (c_n + c_η [viscosity] + c_k [conduction] + c_AV [artificial viscosity]"
+         "    c = c_s / N_fluid + c_p + n (c_n + c_η [viscosity] + c_k [conduction] + c_AV [artificial viscosity]"
          " + c_h [adaptive h] + c_① [disph-iterative] + c_w N_wall/N_fluid)", "",
          "| coefficient | 2-D | 3-D |", "|---|---|---|"]
     for key in model["cost_seconds"]["2"]:
-        L.append("| `%s` [ns] | %.3g | %.3g |" % (key, 1e9 * model["cost_seconds"]["2"][key],
-                                                 1e9 * model["cost_seconds"]["3"][key]))
+        unit, scale = ("µs per step", 1e6) if key == "per_step" else ("ns", 1e9)
+        L.append("| `%s` [%s] | %.3g | %.3g |" % (key, unit, scale * model["cost_seconds"]["2"][key],
+                                                 scale * model["cost_seconds"]["3"][key]))
     s = model["setup_seconds"]
     L += ["", "Set-up: %.3g s + %.3g µs per particle + %.3g µs per particle and snapshot. Memory: 2-D %.1f MB + "
           "%.0f B per particle, 3-D %.1f MB + %.0f B per particle. Threads: %s." % (
@@ -131,7 +147,9 @@ def write_report(args, model, rows):
           "Each scene runs to completion on one thread (best CPU time of %d). Machine: %s, %d cores shared with "
           "other jobs (load average %.1f at the start, %.1f at the end: contention for the cores and their caches "
           "inflates even the CPU time), %s. Error = predicted / measured − 1. Per-scene data and commands: "
-          "`docs/cost-model.csv`." % (args.repeat, platform.machine(), os.cpu_count(), args.load[0], args.load[1],
+          "`docs/cost-model.csv`. 'At the machine's speed' scales the prediction by the slowdown measured on a "
+          "calibration scene (fit.py's '2-D', 1000 steps) run just before each scene: it separates the model's "
+          "error from the machine's load." % (args.repeat, platform.machine(), os.cpu_count(), args.load[0], args.load[1],
                                       time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())),
           "", "| quantity | median \\|error\\| | worst error | worst scene |", "|---|---|---|---|"]
     for key, label in QUANTITIES:
@@ -140,12 +158,13 @@ def write_report(args, model, rows):
         L.append("| %s | %.1f %% | %s | %s |" % (label, 100 * median([e[0] for e in errs]), pct(worst[1]), worst[2]))
     L += ["", "Particle counts: predicted exactly in every scene (the estimate builds the scene; check.py stops "
           "otherwise).", "",
-          "| scene | particles (fluid + wall) | n | steps pred. / meas. | CPU s pred. / meas. | wall s pred. / meas. "
-          "| memory MB pred. / meas. |", "|---|---|---|---|---|---|---|"]
+          "| scene | particles (fluid + wall) | n | steps pred. / meas. | CPU s pred. / meas. | slowdown "
+          "| wall s pred. / meas. | memory MB pred. / meas. |", "|---|---|---|---|---|---|---|---|"]
     for r in rows:
-        L.append("| %s | %d + %d | %.1f | %d / %d (%s) | %.2f / %.2f (%s) | %.2f / %.2f (%s) | %.1f / %.1f (%s) |" % (
+        L.append("| %s | %d + %d | %.1f | %d / %d (%s) | %.2f / %.2f (%s) | %.2f (%s) | %.2f / %.2f (%s) | %.1f / %.1f (%s) |" % (
             r["scene"], r["fluid"], r["wall"], r["neighbors"], r["steps_predicted"], r["steps_measured"],
             pct(r["steps_error"]), r["cpu_seconds_predicted"], r["cpu_seconds_measured"], pct(r["cpu_seconds_error"]),
+            r["machine_slowdown"], pct(r["cpu_seconds_at_speed_error"]),
             r["wall_seconds_predicted"], r["wall_seconds_measured"], pct(r["wall_seconds_error"]),
             r["memory_bytes_predicted"] / 1e6, r["memory_bytes_measured"] / 1e6, pct(r["memory_bytes_error"])))
     L += ["", "## What the model does not see", "",

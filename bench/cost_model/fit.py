@@ -4,7 +4,7 @@ engine/data/cost-model.json (compiled into the engine) and docs/cost-model-calib
 
 Cost per fluid particle-step (CPU seconds, one thread), with n = neighbour-list pairs per fluid particle,
 one set of coefficients per dimension D:
-    c = c_p + n (c_n + c_eta [viscosity] + c_k [conduction] + c_AV [AV] + c_h [adaptive h] + c_1 [disph-iterative]
+    c = c_s / N_fluid + c_p + n (c_n + c_eta [viscosity] + c_k [conduction] + c_AV [AV] + c_h [adaptive h] + c_1 [disph-iterative]
                  + c_w N_wall / N_fluid)
 measured per scene as (CPU(S steps) - CPU(1 step)) / (N_fluid (S - 1)), so set-up and snapshots cancel.
 Set-up and snapshots: CPU = s_0 + N (s_1 + s_snap n_snapshots) over the 1-step runs and runs with ten
@@ -70,6 +70,7 @@ EXTRA_SNAPSHOTS = 10
 TARGET_PARTICLE_STEPS = {2: 1.6e6, 3: 3e5}  # about a CPU second per scene
 
 COST_TERMS = [
+    ("per_step", lambda f: 1.0 / f["fluid"]),
     ("per_particle", lambda f: 1.0),
     ("per_neighbor", lambda f: f["neighbors"]),
     ("per_neighbor_viscosity", lambda f: f["neighbors"] * f["viscosity"]),

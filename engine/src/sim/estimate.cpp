@@ -37,6 +37,7 @@ Estimate estimate_in(const Scenario& sc) {
     e.limiter = to_string(ts.limiter);
     const double n = static_cast<double>(std::max<std::size_t>(p.n_fluid, 1));
     e.features.dimension = Dim;
+    e.features.fluid = n;
     e.features.neighbors = static_cast<double>(sim.neighbor_pairs()) / n;
     e.features.wall_ratio = static_cast<double>(e.n_wall) / n;
     e.features.viscosity = sc.physics.viscosity;
@@ -56,8 +57,8 @@ const nlohmann::json& cost_model() {
     return model;
 }
 
-// c = c_p + n_ngb (c_n + c_η [η] + c_k [k] + c_AV [AV] + c_h [adaptive h] + c_① [①] + c_w N_wall/N_fluid),
-// coefficients per dimension
+// c = c_s / N_fluid + c_p + n_ngb (c_n + c_η [η] + c_k [k] + c_AV [AV] + c_h [adaptive h] + c_① [①]
+//     + c_w N_wall/N_fluid), coefficients per dimension
 double cost_per_particle_step(const nlohmann::json& model, const CostFeatures& f) {
     const nlohmann::json& c = model.at("cost_seconds").at(std::to_string(f.dimension));
     const double per_neighbor = coefficient(c, "per_neighbor") +
@@ -67,7 +68,7 @@ double cost_per_particle_step(const nlohmann::json& model, const CostFeatures& f
                                 (f.adaptive_h ? coefficient(c, "per_neighbor_adaptive_h") : 0.0) +
                                 (f.iterative ? coefficient(c, "per_neighbor_iterative") : 0.0) +
                                 f.wall_ratio * coefficient(c, "per_neighbor_wall");
-    return coefficient(c, "per_particle") + f.neighbors * per_neighbor;
+    return coefficient(c, "per_step") / f.fluid + coefficient(c, "per_particle") + f.neighbors * per_neighbor;
 }
 
 std::uint64_t steps_at_constant_dt(const Scenario& sc, double dt) {
@@ -114,7 +115,7 @@ nlohmann::json to_json(const Estimate& e) {
             {"cpu_seconds", e.cpu_seconds},
             {"wall_seconds", e.wall_seconds},
             {"threads", e.threads},
-            {"features", {{"dimension", f.dimension}, {"neighbors", f.neighbors}, {"wall_ratio", f.wall_ratio},
+            {"features", {{"dimension", f.dimension}, {"fluid", f.fluid}, {"neighbors", f.neighbors}, {"wall_ratio", f.wall_ratio},
                           {"viscosity", f.viscosity}, {"conduction", f.conduction},
                           {"artificial_viscosity", f.artificial_viscosity}, {"adaptive_h", f.adaptive_h},
                           {"iterative", f.iterative}}},

@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <unistd.h>
+
 using namespace disph;
 using nlohmann::json;
 
@@ -38,7 +40,7 @@ TEST_CASE("Estimate: exact particle count and, at rest, the run's step count", "
     const Scenario sc = parse_scenario(example("uniform-pressure-2d.json", {"/regions/0/spacing=100", "/stop/time=0.2",
                                                                             "/output/interval=0.05"}));
     const Estimate e = estimate_run(sc, 1);
-    const auto dir = std::filesystem::temp_directory_path() / "disph-estimate-test";
+    const auto dir = std::filesystem::temp_directory_path() / ("disph-estimate-" + std::to_string(::getpid()));
     std::filesystem::remove_all(dir);
     RunOptions opt;
     opt.out_dir = dir;
