@@ -172,6 +172,9 @@ def write_report(args, model, rows):
           "is rebuilt whenever a particle has moved by the skin, and the estimate cannot know how often that "
           "will be from the initial state (Sod starts at rest). Shock and mixing runs therefore cost more than "
           "predicted; the time step also shrinks as velocities grow, so their step counts are low too.",
+          "* **Adaptive h away from rest.** At rest the Newton update of h converges at once; where the density "
+          "varies (the square, Sod) it iterates and moves h, which also triggers list rebuilds: the adaptive-h "
+          "scenes above cost 1.3–2.5 times the prediction.",
           "* **Iterations of disph-iterative.** At rest one fixed-point iteration per step suffices once warm; "
           "in a flow (or at a free surface, where ① may not converge at all) it takes more. The estimate "
           "stops with the run's own error when the initial state cannot be evaluated.",
@@ -180,7 +183,8 @@ def write_report(args, model, rows):
           "waiting for the CPU while other jobs ran; CPU time is the quantity the model predicts best.",
           "* **Memory** is fitted from peak RSS, which a 20 MB process floor dominates at these sizes; the "
           "per-particle slope is what matters for large runs.", "",
-          "Commands (from the repository root; `OUT` any directory):", ""]
+          "Commands (from the repository root; `OUT` any directory; `--estimate` in place of `--out OUT` gives "
+          "the prediction):", ""]
     L += ["    " + r["command"] for r in rows]
     L.append("")
     with open(args.out, "w") as f:
