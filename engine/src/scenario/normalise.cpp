@@ -75,6 +75,7 @@ json numerics(const NumericsSpec& n) {
             {"conduction_factor", n.conduction_factor},
             {"inertia_factor", n.inertia_factor},
             {"laplacian_normalisation", n.laplacian_normalisation},
+            {"gradient_correction", n.gradient_correction},
             {"iteration", {{"tolerance", n.iteration_tolerance}, {"max_iterations", n.iteration_max}}},
             {"pressure_floor", n.pressure_floor},
             {"neighbor_skin", n.neighbor_skin}};

@@ -151,6 +151,7 @@ NumericsSpec read_numerics(const json& j) {
     read(j, "conduction_factor", n.conduction_factor);
     read(j, "inertia_factor", n.inertia_factor);
     read(j, "laplacian_normalisation", n.laplacian_normalisation);
+    read(j, "gradient_correction", n.gradient_correction);
     if (const auto it = j.find("iteration"); it != j.end()) {
         read(*it, "tolerance", n.iteration_tolerance);
         read(*it, "max_iterations", n.iteration_max);

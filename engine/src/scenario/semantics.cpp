@@ -206,6 +206,17 @@ void check_free_surface(const Scenario& s) {
     }
 }
 
+// The corrected gradients enter the continuity equation, so only the continuity schemes can use them, and the
+// grad-h terms of an adaptive h are not corrected (the energy would no longer match the pressure work).
+void check_gradient_correction(const Scenario& s) {
+    if (!s.numerics.gradient_correction) return;
+    const Scheme scheme = s.numerics.scheme;
+    if (scheme != Scheme::disph_smoothed && scheme != Scheme::disph_raw)
+        throw SpecError("/numerics/gradient_correction", "needs scheme disph-smoothed or disph-raw");
+    if (s.numerics.smoothing_length != NumericsSpec::SmoothingLength::fixed)
+        throw SpecError("/numerics/gradient_correction", "needs smoothing_length fixed");
+}
+
 void check_run_length(const Scenario& s) {
     if (!(s.stop.time > 0.0) && s.stop.steps == 0)
         throw SpecError("/stop", "give a stop condition: time > 0 or steps > 0");
@@ -224,6 +235,7 @@ void check_semantics(Scenario& s) {
     check_regions(s);
     check_column(s);
     check_free_surface(s);
+    check_gradient_correction(s);
     check_run_length(s);
 }
 

@@ -57,6 +57,7 @@ Simulation<Dim>::Simulation(const Scenario& sc, Particles<Dim> particles, bool r
     for (auto* v : {&T_old_, &rho_old_, &dTdt_old_, &drhodt_old_}) v->resize(p_.n_fluid);
     transport_heat_.assign(p_.n_fluid, 0.0);
     laplacian_moment_.assign(p_.n_fluid, 1.0);
+    if (sc_.numerics.gradient_correction) correction_.assign(p_.n_fluid * Dim * Dim, 0.0);
     eta_.resize(p_.n_fluid);
     kappa_.resize(p_.n_fluid);
     for (std::size_t i = 0; i < p_.n_fluid; ++i) {
@@ -244,6 +245,12 @@ void Simulation<Dim>::disph_continuity_Y() {
     check_pressure_positive();
     update_walls_from(p_.P);
     smooth(hydro::Weight::Y);                                   // §4 step 4: p̄ = Σ Y W
+    if (sc_.numerics.gradient_correction) {
+        kernels::with_kernel<Dim>(sc_.numerics.kernel, [&](auto K) {
+            hydro::gradient_correction_pass<Dim, decltype(K)>(p_, neighbors_, box_, hydro::Weight::Y, div_sum_,
+                                                              correction_);
+        });
+    }
     const bool smoothed = sc_.numerics.scheme == Scheme::disph_smoothed;
 #pragma omp parallel for schedule(static)
     for (Index i = 0; i < n; ++i) {
@@ -334,8 +341,14 @@ void Simulation<Dim>::forces() {
     const hydro::Weight weight = disph_ ? hydro::Weight::Y : hydro::Weight::mass;
     kernels::with_kernel<Dim>(sc_.numerics.kernel, [&](auto K) {
         using Kernel = decltype(K);
-        if (sc_.physics.artificial_viscosity)
+        const bool corrected = sc_.numerics.gradient_correction;
+        const double* C = correction_.data();
+        if (sc_.physics.artificial_viscosity && corrected)
+            hydro::force_pass<Dim, Kernel, true, true>(p_, neighbors_, box_, weight, p_over_y2_, gradh_, av, gravity_, av_heating_, C);
+        else if (sc_.physics.artificial_viscosity)
             hydro::force_pass<Dim, Kernel, true>(p_, neighbors_, box_, weight, p_over_y2_, gradh_, av, gravity_, av_heating_);
+        else if (corrected)
+            hydro::force_pass<Dim, Kernel, false, true>(p_, neighbors_, box_, weight, p_over_y2_, gradh_, av, gravity_, av_heating_, C);
         else
             hydro::force_pass<Dim, Kernel, false>(p_, neighbors_, box_, weight, p_over_y2_, gradh_, av, gravity_, av_heating_);
     });

@@ -5,6 +5,7 @@
 #include "disph/core/particles.hpp"
 #include "disph/hydro/density_kern.hpp"
 #include "disph/hydro/force_kern.hpp"
+#include "disph/hydro/gradient_correction_kern.hpp"
 #include "disph/hydro/transport_kern.hpp"
 #include "disph/neighbors/neighbor_list.hpp"
 
@@ -51,15 +52,32 @@ void density_pass(const Particles<Dim>& p, const NeighborList<Dim>& nl, const Bo
     else density_pass_with<Dim, Kernel, false>(p, nl, box, weight, out);
 }
 
-template <int Dim, class Kernel, bool UseAV>
-void force_pass(Particles<Dim>& p, const NeighborList<Dim>& nl, const Box<Dim>& box, Weight weight,
-                const std::vector<double>& p_over_y2, const std::vector<double>& gradh, const ArtificialViscosity& av,
-                const Vec<Dim>& gravity, std::vector<double>& av_heating) {
-    const PairView<Dim> f = make_pair_view(p, weight, p_over_y2.data(), gradh.data());
+// Replaces the divergence sums S_i of the fluid particles by the gradient-corrected ones and writes C_i
+// (Dim×Dim each) for the force pass (gradient_correction_kern.hpp).
+template <int Dim, class Kernel>
+void gradient_correction_pass(const Particles<Dim>& p, const NeighborList<Dim>& nl, const Box<Dim>& box,
+                              Weight weight, std::vector<double>& div_sum, std::vector<double>& correction) {
+    const PairView<Dim> f = make_pair_view(p, weight, nullptr, nullptr);
     const auto n = static_cast<Index>(p.n_fluid);
 #pragma omp parallel for schedule(dynamic, 256)
     for (Index i = 0; i < n; ++i) {
-        const ForceSums<Dim> s = force_sums<Dim, Kernel, UseAV>(i, nl.of(i), f, box, av);
+        const CorrectedDivergence<Dim> s = corrected_divergence<Dim, Kernel>(i, nl.of(i), f, box);
+        div_sum[i] = s.div;
+        for (int k = 0; k < Dim * Dim; ++k) correction[static_cast<std::size_t>(i) * Dim * Dim + k] = s.C[k];
+    }
+}
+
+// correction: C_i of gradient_correction_pass with Corrected, unused otherwise.
+template <int Dim, class Kernel, bool UseAV, bool Corrected = false>
+void force_pass(Particles<Dim>& p, const NeighborList<Dim>& nl, const Box<Dim>& box, Weight weight,
+                const std::vector<double>& p_over_y2, const std::vector<double>& gradh, const ArtificialViscosity& av,
+                const Vec<Dim>& gravity, std::vector<double>& av_heating, const double* correction = nullptr) {
+    PairView<Dim> f = make_pair_view(p, weight, p_over_y2.data(), gradh.data());
+    f.correction = correction;
+    const auto n = static_cast<Index>(p.n_fluid);
+#pragma omp parallel for schedule(dynamic, 256)
+    for (Index i = 0; i < n; ++i) {
+        const ForceSums<Dim> s = force_sums<Dim, Kernel, UseAV, Corrected>(i, nl.of(i), f, box, av);
         p.a[i] = s.accel + gravity;
         p.vsig[i] = s.vsig;
         av_heating[i] = s.heating;

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "disph/core/box.hpp"
+#include "disph/hydro/gradient_correction_kern.hpp"
 #include "disph/hydro/pair_view.hpp"
 
 #include <algorithm>
@@ -25,7 +26,9 @@ struct ForceSums {
 // m_i dv_i/dt = -Σ_j x_i x_j [f_ij P_i/y_i² ∇_iW_ij(h_i) + f_ji P_j/y_j² ∇_iW_ij(h_j)]   (physics.md (1.1)),
 // with x_j f_ij = x_j - G_i (grad-h terms for h from the number density, physics.md (1.2)),
 // plus, with UseAV, Monaghan's signal-velocity viscosity with the Balsara factor (physics.md §1.9).
-template <int Dim, class Kernel, bool UseAV>
+// With Corrected the pressure term uses C_i∇_iW_ij(h_i) and C_j∇_iW_ij(h_j) (gradient_correction_kern.hpp;
+// a wall partner takes C_i), which keeps the pair antisymmetric; the artificial viscosity stays uncorrected.
+template <int Dim, class Kernel, bool UseAV, bool Corrected = false>
 ForceSums<Dim> force_sums(Index i, std::span<const Index> js, const PairView<Dim>& f, const Box<Dim>& box,
                           const ArtificialViscosity& av) {
     const double hi = f.h[i];
@@ -49,7 +52,15 @@ ForceSums<Dim> force_sums(Index i, std::span<const Index> js, const PairView<Dim
         const double gj = hj == hi ? gi : Kernel::dWdr_over_r(r * sj.inv_H, sj);
         const double pj_over_yj2 = f.p_over_y2[j];
         const double xj = f.weight[j];
-        s.accel -= xij * (inv_mi * (xi * (xj - Gi) * pi_over_yi2 * gi + xj * (xi - f.gradh[j]) * pj_over_yj2 * gj));
+        const double ai = xi * (xj - Gi) * pi_over_yi2 * gi, aj = xj * (xi - f.gradh[j]) * pj_over_yj2 * gj;
+        if constexpr (Corrected) {
+            const double* Ci = f.correction + static_cast<std::size_t>(i) * Dim * Dim;
+            const double* Cj = static_cast<std::size_t>(j) < f.n_fluid
+                                   ? f.correction + static_cast<std::size_t>(j) * Dim * Dim : Ci;
+            s.accel -= (times<Dim>(Ci, xij) * ai + times<Dim>(Cj, xij) * aj) * inv_mi;
+        } else {
+            s.accel -= xij * (inv_mi * (ai + aj));
+        }
         if constexpr (UseAV) {
             const Vec<Dim> vij = f.v[i] - f.v[j];
             const double vx = dot(vij, xij);

@@ -24,6 +24,8 @@ struct PairView {
     const double* cs;
     const double* balsara;   // Balsara factor B_i in [0, 1]
     const double* gradh;     // G_i of the grad-h factor f_ij = 1 - G_i / x_j (0 with fixed h)
+    const double* correction = nullptr;  // C_i, Dim×Dim per fluid particle (gradient_correction_kern.hpp)
+    std::size_t n_fluid = 0;             // wall particles (j ≥ n_fluid) carry no C_j: their partner's C_i is used
 };
 
 enum class Weight { mass, Y };
@@ -32,7 +34,7 @@ template <int Dim>
 PairView<Dim> make_pair_view(const Particles<Dim>& p, Weight weight, const double* p_over_y2, const double* gradh) {
     return {p.x.data(), p.v.data(), p.m.data(), p.h.data(),
             weight == Weight::mass ? p.m.data() : p.Y.data(),
-            p.P.data(), p_over_y2, p.rho.data(), p.cs.data(), p.balsara.data(), gradh};
+            p.P.data(), p_over_y2, p.rho.data(), p.cs.data(), p.balsara.data(), gradh, nullptr, p.n_fluid};
 }
 
 }  // namespace disph::hydro

@@ -103,6 +103,7 @@ class Simulation {
     std::vector<double> eta_, kappa_;          // per fluid particle η [Pa s], k [W/(m K)]
     std::vector<double> transport_heat_;       // m c_V dT/dt of conduction and viscous heating [W]
     std::vector<double> laplacian_moment_;     // N_i of the normalised Brookshaw sums (1 without)
+    std::vector<double> correction_;           // C_i = M_i⁻¹ per fluid particle, with /numerics/gradient_correction
 };
 
 }  // namespace disph
