@@ -18,6 +18,7 @@ struct ColumnCase {
     int rows = 32;                 // particles across the 100 km depth (the width is half of it)
     double crossings = 10.0;       // run length in sound-crossing times of the column (24 s each)
     bool closed = false;           // lid: a no-slip wall on top, and 1 GPa there instead of 1 bar
+    bool gradient_correction = false;  // /numerics/gradient_correction
 };
 
 struct ColumnRecord {
@@ -58,6 +59,7 @@ inline Scenario column_scenario(const ColumnCase& c) {
     stop << "/stop/time=" << c.crossings * column_crossing;
     std::vector<std::string> overrides = {"/numerics/scheme=\"" + c.scheme + "\"", "/regions/0/spacing=" + std::to_string(dx),
                                           stop.str(), "/output/interval=0"};
+    if (c.gradient_correction) overrides.push_back("/numerics/gradient_correction=true");
     if (c.closed) {
         overrides.push_back(R"(/boundaries/y/upper={"type": "wall", "velocity": "no-slip"})");
         overrides.push_back("/regions/0/pressure/hydrostatic/pressure=1e9");

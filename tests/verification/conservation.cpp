@@ -11,11 +11,13 @@ using namespace disph;
 namespace {
 
 // The pressure-equilibrium square set in motion (|v| up to 0.3, Mach ≈ 0.15–0.3), so every term works.
-Scenario moving_square(const std::string& scheme, double cfl, const std::string& h_mode = "fixed") {
+Scenario moving_square(const std::string& scheme, double cfl, const std::string& h_mode = "fixed",
+                       bool gradient_correction = false) {
     const std::string v = R"v(["0.3*sin(2*pi*y)", "0.2*cos(2*pi*x)"])v";
     return test::scenario_from(test::load_example("square-2d.json"),
                                {"/numerics/scheme=" + scheme, "/regions/0/velocity=" + v, "/regions/1/velocity=" + v,
-                                "/numerics/cfl=" + std::to_string(cfl), "/stop/time=0.5", "/numerics/smoothing_length=" + h_mode});
+                                "/numerics/cfl=" + std::to_string(cfl), "/stop/time=0.5", "/numerics/smoothing_length=" + h_mode,
+                                std::string("/numerics/gradient_correction=") + (gradient_correction ? "true" : "false")});
 }
 
 struct Drift {
@@ -64,4 +66,17 @@ TEST_CASE("Adiabatic ideal-gas run: SSPH and DISPH continuity-scheme energy erro
         INFO(scheme);
         CHECK(coarse.energy / fine.energy > 2.0);
     }
+}
+
+TEST_CASE("Adiabatic ideal-gas run with the kernel-gradient correction (③): momentum to round-off, energy error of the integrator",
+          "[verification][conservation]") {
+    // The corrected force and continuity use the same C_i∇W (gradient_correction_kern.hpp), so the work-heat
+    // pairing of the uncorrected scheme holds and the drift must again shrink with Δt.
+    const Drift coarse = run(moving_square("disph-smoothed", 0.2, "fixed", true));
+    const Drift fine = run(moving_square("disph-smoothed", 0.1, "fixed", true));
+    std::cout << "gradient-corrected disph-smoothed: momentum drift " << coarse.momentum << ", energy drift "
+              << coarse.energy << " (cfl 0.2), " << fine.energy << " (cfl 0.1) per unit time, ratio "
+              << coarse.energy / fine.energy << "\n";
+    CHECK(coarse.momentum < 1e-12);
+    CHECK(coarse.energy / fine.energy > 2.0);
 }

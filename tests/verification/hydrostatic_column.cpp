@@ -17,6 +17,7 @@ namespace {
 test::ColumnRecord run(const test::ColumnCase& c) {
     const test::ColumnRecord r = test::run_column(c);
     std::cout << std::setprecision(4) << "hydrostatic column " << (c.closed ? "closed " : "free-surface ") << c.scheme
+              << (c.gradient_correction ? " + gradient correction" : "")
               << " rows " << c.rows << ": p error " << r.p_error << " (bias " << r.p_bias << ", max " << r.p_error_max
               << "), E_kin/(MgH) peak " << r.ke_peak << " late " << r.ke_late << ", min y/dx " << r.min_height
               << ", max disp/dx " << r.max_displacement << ", " << r.steps << " steps"
@@ -81,4 +82,10 @@ TEST_CASE("Hydrostatic column sweep", "[.][hydrostatic-sweep]") {
             }
         }
     }
+}
+
+// The same column with the kernel-gradient correction (docs/rti.md): the sweep of the corrected schemes.
+TEST_CASE("Hydrostatic column sweep with the kernel-gradient correction", "[.][hydrostatic-corrected]") {
+    for (const bool closed : {false, true})
+        for (const int rows : {16, 32, 64}) run({"disph-smoothed", rows, 10.0, closed, true});
 }

@@ -9,13 +9,17 @@ using namespace disph;
 
 namespace {
 
-test::StillnessRecord run2d(const std::string& scheme, bool correction, double stop_time = 1.75) {
+test::StillnessRecord run2d(const std::string& scheme, bool correction, double stop_time = 1.75,
+                            bool gradient_correction = false) {
     const Scenario sc = test::scenario_from(test::load_example("uniform-pressure-2d.json"),
                                             {"/numerics/scheme=" + scheme,
                                              std::string("/numerics/wall_correction=") + (correction ? "true" : "false"),
-                                             "/stop/time=" + std::to_string(stop_time)});
+                                             "/stop/time=" + std::to_string(stop_time),
+                                             std::string("/numerics/gradient_correction=") +
+                                                 (gradient_correction ? "true" : "false")});
     const test::StillnessRecord r = test::run_and_record<2>(sc);
     std::cout << "uniform-pressure-2d " << scheme << (correction ? " + correction" : " no correction")
+              << (gradient_correction ? " + gradient correction" : "")
               << ": max disp/dx " << r.max_displacement << ", rms disp/dx " << r.rms_displacement << ", max Mach "
               << r.max_mach << ", pressure spread " << r.pressure_spread << " (" << r.steps << " steps)\n";
     return r;
@@ -60,4 +64,9 @@ TEST_CASE("Uniform pressure 2-D: with the wall correction every scheme stays at 
         INFO(scheme);
         CHECK(run2d(scheme, true, 0.5).max_displacement < rest_tolerance);
     }
+}
+
+TEST_CASE("Uniform pressure 2-D: ③ with the kernel-gradient correction stays within 1% of the spacing",
+          "[verification][uniform-pressure]") {
+    CHECK(run2d("disph-smoothed", true, 1.75, true).max_displacement < still_tolerance);
 }

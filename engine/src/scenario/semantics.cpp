@@ -206,13 +206,13 @@ void check_free_surface(const Scenario& s) {
     }
 }
 
-// The corrected gradients enter the continuity equation, so only the continuity schemes can use them, and the
-// grad-h terms of an adaptive h are not corrected (the energy would no longer match the pressure work).
+// The corrected gradients enter the continuity equation, so only a continuity scheme can use them: ③ (④ with
+// them reaches a negative density in the moving pressure-equilibrium square, docs/rti.md). The grad-h terms
+// of an adaptive h are not corrected (the energy would no longer match the pressure work).
 void check_gradient_correction(const Scenario& s) {
     if (!s.numerics.gradient_correction) return;
-    const Scheme scheme = s.numerics.scheme;
-    if (scheme != Scheme::disph_smoothed && scheme != Scheme::disph_raw)
-        throw SpecError("/numerics/gradient_correction", "needs scheme disph-smoothed or disph-raw");
+    if (s.numerics.scheme != Scheme::disph_smoothed)
+        throw SpecError("/numerics/gradient_correction", "needs scheme disph-smoothed");
     if (s.numerics.smoothing_length != NumericsSpec::SmoothingLength::fixed)
         throw SpecError("/numerics/gradient_correction", "needs smoothing_length fixed");
 }

@@ -1,4 +1,4 @@
-// Kernel-gradient correction for the continuity schemes (③ ④): ∇̃_iW_ij = C_i ∇_iW_ij with C_i = M_i⁻¹,
+// Kernel-gradient correction for the continuity scheme ③ (/numerics/gradient_correction): ∇̃_iW_ij = C_i ∇_iW_ij with C_i = M_i⁻¹,
 //     M_i = −Σ_j ΔV_j x_ij ⊗ ∇_iW_ij(h_i),   ΔV_j = m_j/ρ_j          (Bonet & Lok 1999; M = I in the continuum)
 // so that Σ_j ΔV_j (f_j − f_i) ∇̃_iW_ij = ∇f exactly for a linear f on any particle arrangement. The DISPH
 // divergence of a volume-preserving linear flow (a shear) is then zero: the arrangement's kernel sum no longer

@@ -106,7 +106,7 @@ struct NumericsSpec {
     double conduction_factor = 0.125;      // Δt ≤ C ρ c_V h²/k
     double inertia_factor = 1.0;           // variable-inertia factor ξ ≥ 1 on the momentum equation (docs/physics.md)
     bool laplacian_normalisation = true;   // divide the viscosity/conduction pair sums by the kernel's second moment
-    bool gradient_correction = false;      // ③ ④: kernel-gradient correction C_i = M_i⁻¹ in force and continuity
+    bool gradient_correction = false;      // ③: kernel-gradient correction C_i = M_i⁻¹ in force and continuity
     double iteration_tolerance = 1e-6;     // disph-iterative: relative change of p between iterations
     int iteration_max = 200;               // the map contracts by only ≈ 1 − P/K_T per iteration (docs/physics.md)
     double pressure_floor = 0.0;           // DISPH needs p > 0: pressures are clamped to at least this [Pa]
