@@ -9,3 +9,22 @@ add_test(NAME stability.cheap
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/bench/stability.py --cheap
                  --disph-run $<TARGET_FILE:disph-run> --out ${CMAKE_BINARY_DIR}/stability)
 set_tests_properties(stability.cheap PROPERTIES LABELS "stability" TIMEOUT 900)
+
+# Viscous Rayleigh-Taylor growth rate against the exact linear rate (physics.md 5.6.2-5.6.3, tolerance 10 %,
+# reasons in test_rt_growth.py). bench/rt-scenes/viscous-rt-tait-2d.json at its 32 particles per wavelength
+# (coarser runs miss by more than the tolerance: 16 and 20 per wavelength give -14.5 % and -9.8 % with the
+# correction), ~70 s of one core, hence `long`.
+#  - with the kernel-gradient correction: measured -2 % (docs/rti.md);
+#  - with the default numerics the lattice's shear stiffness stops the growth (-86 %): the same assertion, an
+#    expected failure that passes only when the rate itself misses ("growth rate outside tolerance"); a run
+#    that stops or cannot be fitted is an ordinary failure. When the default is fixed this test fails: then
+#    drop the expectation.
+add_test(NAME verification.rt_growth
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_rt_growth.py $<TARGET_FILE:disph-run>
+                 ${CMAKE_BINARY_DIR}/rt-growth/corrected --set /numerics/gradient_correction=true)
+set_tests_properties(verification.rt_growth PROPERTIES LABELS "verification;long" TIMEOUT 900)
+add_test(NAME verification.rt_growth_default_numerics
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_rt_growth.py $<TARGET_FILE:disph-run>
+                 ${CMAKE_BINARY_DIR}/rt-growth/default)
+set_tests_properties(verification.rt_growth_default_numerics PROPERTIES LABELS "verification;long" TIMEOUT 900
+                     PASS_REGULAR_EXPRESSION "growth rate outside tolerance")
