@@ -76,7 +76,11 @@ TAIL = """
    target (≲ 1 %) is therefore not met by the default kernel; the test that asks for it is
    tagged `[!mayfail]`. Removing the offset needs a kernel-gradient correction (e.g.
    normalising the gradient by the lattice's Σ ΔV x_ij ⊗ ∇W) or starting from the discrete
-   equilibrium (a damped relaxation run) — neither is done here.
+   equilibrium (a damped relaxation run). The correction exists for ③
+   (`/numerics/gradient_correction`, docs/rti.md): it halves the free-surface offset (2.4 % at 16,
+   32 and 64 rows, still order 0: the settling at the surface, where M_i is far from I) and brings
+   the closed tank to 1.3 / 0.84 / 0.82 % (bias 0.08 % at 64 rows); hidden case
+   `[hydrostatic-corrected]` of `verification_tests`, not part of this sweep.
 3. **The growth of `max disp/Δx` with resolution** (free surface: absolute settling of a fixed
    fraction of H), and for ④ at 64 rows beyond that, is the lattice rearranging: the cubic
    lattice under GPa pressures is linearly unstable at h = 1.3Δx (docs/uniform-pressure.md §4);
