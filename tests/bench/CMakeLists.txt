@@ -13,7 +13,7 @@ set_tests_properties(stability.cheap PROPERTIES LABELS "stability" TIMEOUT 900)
 # Viscous Rayleigh-Taylor growth rate against the exact linear rate (physics.md 5.6.2-5.6.3, tolerance 10 %,
 # reasons in test_rt_growth.py). bench/rt-scenes/viscous-rt-tait-2d.json at its 32 particles per wavelength
 # (coarser runs miss by more than the tolerance: 16 and 20 per wavelength give -14.5 % and -9.8 % with the
-# correction), ~70 s of one core, hence `long`.
+# correction), 1.5-2 min of one core each, hence `long`.
 #  - with the kernel-gradient correction: measured -2 % (docs/rti.md);
 #  - with the default numerics the lattice's shear stiffness stops the growth (-86 %): the same assertion, an
 #    expected failure that passes only when the rate itself misses ("growth rate outside tolerance"); a run

@@ -56,3 +56,13 @@ TEST_CASE("Finite slab between isothermal walls: temperature converges to the Fo
     CHECK(s.e40 < 1e-3);
     CHECK(s.order > 1.5);
 }
+
+// The channel flows stall at 80 particles across with a drag that grows with the background pressure
+// (docs/verification-viscous.md); the same runs with the kernel-gradient correction (docs/rti.md).
+TEST_CASE("Channel flows at 40 and 80 particles across with the kernel-gradient correction", "[.][viscous-corrected]") {
+    const std::vector<std::string> corrected = {"/numerics/gradient_correction=true"};
+    for (const Flow flow : {Flow::poiseuille, Flow::couette})
+        for (const int n : {40, 80})
+            std::cout << (flow == Flow::poiseuille ? "poiseuille" : "couette") << " n " << n << " corrected rms error "
+                      << test::channel_error(flow, n, corrected).rms << "\n";
+}

@@ -81,8 +81,8 @@ TEST_CASE("Schema defaults: every default in the schema equals the C++ default i
     INFO("missing: " << json(checked.missing).dump() << "\ndiffering: " << json(checked.differing).dump());
     CHECK(checked.missing.empty());
     CHECK(checked.differing.empty());
-    // physics 7, numerics 15, output 4, stop 1 (time is given), material 2, region 1, two wall sides 3 each.
-    CHECK(checked.count == 36);
+    // physics 7, numerics 16, output 4, stop 1 (time is given), material 2, region 1, two wall sides 3 each.
+    CHECK(checked.count == 37);
 }
 
 TEST_CASE("Schema defaults: the minimal spec leaves every C++ default in place", "[scenario][schema]") {
