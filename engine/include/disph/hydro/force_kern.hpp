@@ -57,7 +57,7 @@ ForceSums<Dim> force_sums(Index i, std::span<const Index> js, const PairView<Dim
             const double* Ci = f.correction + static_cast<std::size_t>(i) * Dim * Dim;
             const double* Cj = static_cast<std::size_t>(j) < f.n_fluid
                                    ? f.correction + static_cast<std::size_t>(j) * Dim * Dim : Ci;
-            s.accel -= (times<Dim>(Ci, xij) * ai + times<Dim>(Cj, xij) * aj) * inv_mi;
+            s.accel -= (matrix_times<Dim>(Ci, xij) * ai + matrix_times<Dim>(Cj, xij) * aj) * inv_mi;
         } else {
             s.accel -= xij * (inv_mi * (ai + aj));
         }

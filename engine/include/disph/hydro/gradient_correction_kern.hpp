@@ -26,8 +26,9 @@ constexpr Matrix<Dim> identity_matrix() {
     return a;
 }
 
+// a x for a row-major Dim×Dim matrix a.
 template <int Dim>
-Vec<Dim> times(const double* a, const Vec<Dim>& x) {
+Vec<Dim> matrix_times(const double* a, const Vec<Dim>& x) {
     Vec<Dim> y{};
     for (int r = 0; r < Dim; ++r)
         for (int c = 0; c < Dim; ++c) y[r] += a[r * Dim + c] * x[c];
