@@ -8,3 +8,9 @@ target_link_libraries(disph-viscous-flows PRIVATE disph_engine disph_warnings CL
 target_include_directories(disph-viscous-flows PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(disph-viscous-flows PRIVATE DISPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(disph-viscous-flows PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+
+add_executable(disph-accuracy-case accuracy/accuracy_case.cpp)
+target_link_libraries(disph-accuracy-case PRIVATE disph_engine disph_warnings CLI11::CLI11)
+target_include_directories(disph-accuracy-case PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(disph-accuracy-case PRIVATE DISPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(disph-accuracy-case PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)

@@ -9,3 +9,9 @@ add_test(NAME stability.cheap
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/bench/stability.py --cheap
                  --disph-run $<TARGET_FILE:disph-run> --out ${CMAKE_BINARY_DIR}/stability)
 set_tests_properties(stability.cheap PROPERTIES LABELS "stability" TIMEOUT 900)
+
+# The accuracy sweep harness (bench/accuracy/run.sh --quick): one tiny case over every series, CSV columns,
+# measured costs, the page and its plot.
+add_test(NAME bench.accuracy_quick
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_accuracy_quick.py ${CMAKE_BINARY_DIR})
+set_tests_properties(bench.accuracy_quick PROPERTIES LABELS "bench" TIMEOUT 120)

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace disph::test {
 
@@ -18,6 +19,7 @@ struct ColumnCase {
     int rows = 32;                 // particles across the 100 km depth (the width is half of it)
     double crossings = 10.0;       // run length in sound-crossing times of the column (24 s each)
     bool closed = false;           // lid: a no-slip wall on top, and 1 GPa there instead of 1 bar
+    std::vector<std::string> overrides;  // further spec overrides ("/pointer=value"), applied last
 };
 
 struct ColumnRecord {
@@ -30,6 +32,7 @@ struct ColumnRecord {
     double max_displacement = 0.0; // max over the run and particles of |x_i(t) - x_i(0)| / Δx
     std::uint64_t steps = 0;
     std::string failure;           // the run's stop reason when it did not reach the end
+    std::string failure_reason;    // its short name (SimulationError::reason)
 };
 
 // p_ref(z) tabulated at steps of Δx/8 and interpolated linearly: the interpolation error (dz²/8) |p''| / p
@@ -62,6 +65,7 @@ inline Scenario column_scenario(const ColumnCase& c) {
         overrides.push_back(R"(/boundaries/y/upper={"type": "wall", "velocity": "no-slip"})");
         overrides.push_back("/regions/0/pressure/hydrostatic/pressure=1e9");
     }
+    overrides.insert(overrides.end(), c.overrides.begin(), c.overrides.end());
     return scenario_from(load_example("hydrostatic-column-2d.json"), overrides);
 }
 
@@ -126,6 +130,7 @@ inline ColumnRecord run_column_or_throw(const ColumnCase& c) {
         }
     } catch (const SimulationError& err) {
         rec.failure = err.what();
+        rec.failure_reason = err.reason();
     }
     rec.steps = sim.step();
     if (late > 0) rec.p_error /= late, rec.p_bias /= late;
@@ -140,6 +145,7 @@ inline ColumnRecord run_column(const ColumnCase& c) {
     } catch (const SimulationError& err) {
         ColumnRecord r;
         r.failure = "at the start: " + std::string(err.what());
+        r.failure_reason = err.reason();
         return r;
     }
 }
