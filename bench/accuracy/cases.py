@@ -91,8 +91,9 @@ class UniformPressure(Case):
         x0 = uniform_pressure.read_snapshot(snaps[0])["Coordinates"][:, :2]
         worst = 0.0
         for path in snaps[1:]:
-            worst = max(worst, float(np.max(np.linalg.norm(uniform_pressure.read_snapshot(path)["Coordinates"][:, :2] - x0,
-                                                           axis=1))))
+            d = uniform_pressure.read_snapshot(path)["Coordinates"][:, :2] - x0
+            d[:, 0] -= self.length * np.round(d[:, 0] / self.length)  # minimum image across the periodic x
+            worst = max(worst, float(np.max(np.linalg.norm(d, axis=1))))
         return worst / self.spacing(f)
 
 
