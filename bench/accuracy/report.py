@@ -34,6 +34,7 @@ ROOT = os.path.dirname(os.path.dirname(HERE))
 SERIES_COLOUR = {"scheme": "tab:blue", "kernel": "tab:green", "h_factor": "tab:orange", "cfl": "tab:purple"}
 SCHEME_LABEL = {"ssph": "SSPH", "disph-iterative": "①", "disph-smoothed": "③", "disph-raw": "④"}
 MARKERS = "osD^v<>p*h"
+CASE_ORDER = ["uniform-pressure", "pressure-square", "hydrostatic", "poiseuille", "slab", "viscous-rti", "sod"]
 NOTES_TITLE = "## "
 
 
@@ -96,7 +97,7 @@ def order(rs):
 
 
 def plot_case(name, rows, presets, path):
-    fig, ax = plt.subplots(figsize=(7.5, 5.2))
+    fig, ax = plt.subplots(figsize=(8, 7.2))
     count = {}
     for c, (series, rs) in sorted(lines_of(rows).items(), key=lambda kv: list(SERIES_COLOUR).index(kv[1][0])):
         ok = [r for r in rs if r["ok"] and r["error"] > 0]
@@ -121,7 +122,7 @@ def plot_case(name, rows, presets, path):
     ax.set_ylabel(err_name)
     ax.set_title("%s: error against cost (levels coarse → fine along each line; red stars: presets)" % name, fontsize=9)
     ax.grid(True, which="both", alpha=0.25)
-    ax.legend(fontsize=6, ncol=2, loc="best")
+    ax.legend(fontsize=6.5, ncol=2, loc="upper center", bbox_to_anchor=(0.5, -0.1))
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
@@ -249,7 +250,7 @@ def main(argv=None):
     notes = read_notes(a.notes)
     os.makedirs(a.docs, exist_ok=True)
     rows_by_case = {}
-    for r in rows:
+    for r in sorted(rows, key=lambda r: CASE_ORDER.index(r["case"]) if r["case"] in CASE_ORDER else len(CASE_ORDER)):
         rows_by_case.setdefault(r["case"], []).append(r)
     m, cpu = uniform_pressure.machine_info(), lscpu()
     L = []
@@ -266,6 +267,12 @@ def main(argv=None):
       "uses one OpenMP thread (`OMP_NUM_THREADS=1`, `--threads 1`), two runs at a time." % (
           cpu.get("Model name", m["cpu"]), cpu.get("CPU(s)", m["nproc"]), cpu.get("Thread(s) per core", "?"), m["os"],
           time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()), m["load"], m["git"]))
+    A("")
+    A("Commands (from the repository root; the second line is what `run.sh` does):")
+    A("")
+    A("    cmake --build build --target disph-run disph-accuracy-case")
+    A("    /usr/bin/python3 bench/accuracy/sweep.py --presets --build build   # docs/accuracy.csv, runs in runs/accuracy/")
+    A("    /usr/bin/python3 bench/accuracy/report.py                          # this page and docs/accuracy-<case>.png")
     A("")
     total = sum(r["cpu_s"] for r in rows)
     A("Sweep: %d runs, %.0f CPU s in all (%.1f CPU min), %.0f particle-steps. Series per case, each at three "
