@@ -19,8 +19,7 @@ namespace {
 nlohmann::json hydrostatic(int rows, const std::vector<std::string>& sets) {
     test::ColumnCase c;
     c.rows = rows;
-    c.overrides = sets;  // applied after the case's own, so they may change the scheme too
-    const test::ColumnRecord r = test::run_column(c);
+    const test::ColumnRecord r = test::run_column(c, sets);  // applied last, so they may change the scheme too
     return {{"particles", rows * (rows / 2)},
             {"steps", r.steps},
             {"error", r.p_error},

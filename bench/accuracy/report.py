@@ -264,7 +264,8 @@ def main(argv=None):
     A("Machine: %s, %s CPUs (%s thread(s) per core), %s; report written %s, load average %s, git %s. The machine "
       "is shared with other builds and runs, so **CPU seconds of the child process** (user + system, from "
       "`os.wait4`) are the cost axis; wall seconds are recorded in the CSV and the front tables as well. Every run "
-      "uses one OpenMP thread (`OMP_NUM_THREADS=1`, `--threads 1`), two runs at a time." % (
+      "uses one OpenMP thread (`OMP_NUM_THREADS=1`, `--threads 1`), two runs at a time. Peak memory is the run's "
+      "largest resident set, taken by GNU `time` (see bench/README.md)." % (
           cpu.get("Model name", m["cpu"]), cpu.get("CPU(s)", m["nproc"]), cpu.get("Thread(s) per core", "?"), m["os"],
           time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()), m["load"], m["git"]))
     A("")

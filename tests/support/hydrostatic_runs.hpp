@@ -19,7 +19,6 @@ struct ColumnCase {
     int rows = 32;                 // particles across the 100 km depth (the width is half of it)
     double crossings = 10.0;       // run length in sound-crossing times of the column (24 s each)
     bool closed = false;           // lid: a no-slip wall on top, and 1 GPa there instead of 1 bar
-    std::vector<std::string> overrides;  // further spec overrides ("/pointer=value"), applied last
 };
 
 struct ColumnRecord {
@@ -55,7 +54,8 @@ class ReferenceTable {
 
 constexpr double column_depth = 1e5, column_g = 10.0, column_crossing = 24.0;
 
-inline Scenario column_scenario(const ColumnCase& c) {
+// `extra`: further spec overrides ("/pointer=value"), applied after the case's own.
+inline Scenario column_scenario(const ColumnCase& c, const std::vector<std::string>& extra = {}) {
     const double dx = column_depth / c.rows;
     std::ostringstream stop;
     stop << "/stop/time=" << c.crossings * column_crossing;
@@ -65,12 +65,12 @@ inline Scenario column_scenario(const ColumnCase& c) {
         overrides.push_back(R"(/boundaries/y/upper={"type": "wall", "velocity": "no-slip"})");
         overrides.push_back("/regions/0/pressure/hydrostatic/pressure=1e9");
     }
-    overrides.insert(overrides.end(), c.overrides.begin(), c.overrides.end());
+    overrides.insert(overrides.end(), extra.begin(), extra.end());
     return scenario_from(load_example("hydrostatic-column-2d.json"), overrides);
 }
 
-inline ColumnRecord run_column_or_throw(const ColumnCase& c) {
-    const Scenario sc = column_scenario(c);
+inline ColumnRecord run_column_or_throw(const ColumnCase& c, const std::vector<std::string>& extra = {}) {
+    const Scenario sc = column_scenario(c, extra);
     const auto materials = make_materials(sc);
     const RegionSpec& r = sc.regions.front();
     HydrostaticColumn::Setup setup;
@@ -139,9 +139,9 @@ inline ColumnRecord run_column_or_throw(const ColumnCase& c) {
 }
 
 // As run_column_or_throw, with a failure at the start (EOS range, no convergence) recorded, not thrown.
-inline ColumnRecord run_column(const ColumnCase& c) {
+inline ColumnRecord run_column(const ColumnCase& c, const std::vector<std::string>& extra = {}) {
     try {
-        return run_column_or_throw(c);
+        return run_column_or_throw(c, extra);
     } catch (const SimulationError& err) {
         ColumnRecord r;
         r.failure = "at the start: " + std::string(err.what());
