@@ -28,3 +28,9 @@ add_test(NAME verification.rt_growth_default_numerics
                  ${CMAKE_BINARY_DIR}/rt-growth/default)
 set_tests_properties(verification.rt_growth_default_numerics PROPERTIES LABELS "verification;long" TIMEOUT 900
                      PASS_REGULAR_EXPRESSION "growth rate outside tolerance")
+
+# The accuracy sweep harness (bench/accuracy/run.sh --quick): one tiny case over every series, CSV columns,
+# measured costs, the page and its plot.
+add_test(NAME bench.accuracy_quick
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_accuracy_quick.py ${CMAKE_BINARY_DIR})
+set_tests_properties(bench.accuracy_quick PROPERTIES LABELS "bench" TIMEOUT 120)

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace disph::test {
 
@@ -31,6 +32,7 @@ struct ColumnRecord {
     double max_displacement = 0.0; // max over the run and particles of |x_i(t) - x_i(0)| / Δx
     std::uint64_t steps = 0;
     std::string failure;           // the run's stop reason when it did not reach the end
+    std::string failure_reason;    // its short name (SimulationError::reason)
 };
 
 // p_ref(z) tabulated at steps of Δx/8 and interpolated linearly: the interpolation error (dz²/8) |p''| / p
@@ -53,7 +55,8 @@ class ReferenceTable {
 
 constexpr double column_depth = 1e5, column_g = 10.0, column_crossing = 24.0;
 
-inline Scenario column_scenario(const ColumnCase& c) {
+// `extra`: further spec overrides ("/pointer=value"), applied after the case's own.
+inline Scenario column_scenario(const ColumnCase& c, const std::vector<std::string>& extra = {}) {
     const double dx = column_depth / c.rows;
     std::ostringstream stop;
     stop << "/stop/time=" << c.crossings * column_crossing;
@@ -64,11 +67,12 @@ inline Scenario column_scenario(const ColumnCase& c) {
         overrides.push_back(R"(/boundaries/y/upper={"type": "wall", "velocity": "no-slip"})");
         overrides.push_back("/regions/0/pressure/hydrostatic/pressure=1e9");
     }
+    overrides.insert(overrides.end(), extra.begin(), extra.end());
     return scenario_from(load_example("hydrostatic-column-2d.json"), overrides);
 }
 
-inline ColumnRecord run_column_or_throw(const ColumnCase& c) {
-    const Scenario sc = column_scenario(c);
+inline ColumnRecord run_column_or_throw(const ColumnCase& c, const std::vector<std::string>& extra = {}) {
+    const Scenario sc = column_scenario(c, extra);
     const auto materials = make_materials(sc);
     const RegionSpec& r = sc.regions.front();
     HydrostaticColumn::Setup setup;
@@ -128,6 +132,7 @@ inline ColumnRecord run_column_or_throw(const ColumnCase& c) {
         }
     } catch (const SimulationError& err) {
         rec.failure = err.what();
+        rec.failure_reason = err.reason();
     }
     rec.steps = sim.step();
     if (late > 0) rec.p_error /= late, rec.p_bias /= late;
@@ -136,12 +141,13 @@ inline ColumnRecord run_column_or_throw(const ColumnCase& c) {
 }
 
 // As run_column_or_throw, with a failure at the start (EOS range, no convergence) recorded, not thrown.
-inline ColumnRecord run_column(const ColumnCase& c) {
+inline ColumnRecord run_column(const ColumnCase& c, const std::vector<std::string>& extra = {}) {
     try {
-        return run_column_or_throw(c);
+        return run_column_or_throw(c, extra);
     } catch (const SimulationError& err) {
         ColumnRecord r;
         r.failure = "at the start: " + std::string(err.what());
+        r.failure_reason = err.reason();
         return r;
     }
 }
