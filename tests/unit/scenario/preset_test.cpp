@@ -6,6 +6,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <fstream>
 #include <sstream>
 
 using namespace disph;
@@ -51,7 +52,7 @@ TEST_CASE("Preset: keys given in the spec win over the preset, including a value
     const Scenario sc = parse_scenario(with(test::minimal_spec(), {"/numerics/preset=draft", "/numerics/cfl=0.25",
                                                                     "/numerics/kernel=cubic-spline",
                                                                     "/numerics/resolution_factor=1"}));
-    CHECK(sc.numerics.cfl == 0.25);  // the default, given explicitly: the preset's 0.4 must not replace it
+    CHECK(sc.numerics.cfl == 0.25);  // the default, given explicitly: the preset's 0.5 must not replace it
     CHECK(sc.numerics.kernel == kernels::KernelType::cubic_spline);
     CHECK(sc.numerics.resolution_factor == 1.0);
     CHECK(sc.numerics.h_factor == find_preset("draft")->h_factor);  // not given: from the preset
@@ -102,5 +103,21 @@ TEST_CASE("Preset: the schema lists the presets of the table, with their values 
         row << p.name << " = {" << p.resolution_factor << ", " << sc.normalised.at("/numerics/kernel"_json_pointer).get<std::string>() << ", " << p.h_factor
             << ", " << p.cfl << "}";
         CHECK_THAT(description, Catch::Contains(row.str()));
+    }
+}
+
+TEST_CASE("Preset: the table is the sweep's choice in bench/accuracy/presets.json", "[scenario][preset]") {
+    std::ifstream in(std::string(DISPH_SOURCE_DIR) + "/bench/accuracy/presets.json");
+    REQUIRE(in);
+    const json chosen = json::parse(in).at("presets");
+    REQUIRE(chosen.size() == presets.size());
+    for (const Preset& p : presets) {
+        INFO(p.name);
+        const json& c = chosen.at(std::string(p.name));
+        const Scenario sc = parse_scenario(with(test::minimal_spec(), {"/numerics/preset=" + std::string(p.name)}));
+        CHECK(c.at("resolution_factor").get<double>() == p.resolution_factor);
+        CHECK(c.at("kernel") == sc.normalised.at("/numerics/kernel"_json_pointer));
+        CHECK(c.at("h_factor").get<double>() == p.h_factor);
+        CHECK(c.at("cfl").get<double>() == p.cfl);
     }
 }

@@ -16,11 +16,13 @@ struct Preset {
     double cfl;
 };
 
-// One line per preset; docs/presets.md and the schema's description of /numerics/preset list the same values.
+// One line per preset: the points chosen from the measured fronts of the accuracy sweep (docs/accuracy.md,
+// bench/accuracy/presets.json). docs/presets.md and the schema's description of /numerics/preset list the
+// same values; unit tests fail when either, or presets.json, disagrees.
 inline constexpr std::array<Preset, 3> presets{{
-    {"draft", 2.0, kernels::KernelType::wendland_c2, 1.3, 0.4},
-    {"standard", 1.0, kernels::KernelType::wendland_c2, 1.3, 0.25},
-    {"fine", 0.5, kernels::KernelType::wendland_c4, 1.5, 0.2},
+    {"draft", 2.0, kernels::KernelType::wendland_c2, 1.6, 0.5},
+    {"standard", 1.0, kernels::KernelType::wendland_c2, 1.6, 0.25},
+    {"fine", 0.5, kernels::KernelType::wendland_c2, 1.6, 0.25},
 }};
 
 // The preset spelled `name`, or nullptr.
