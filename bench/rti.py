@@ -53,6 +53,8 @@ LABEL = {"disph-smoothed": "③ DISPH, continuity Y, smoothed p", "disph-iterati
 def run(exe, spec, scheme, out, sets, threads):
     os.makedirs(out, exist_ok=True)
     cmd = [exe, spec, "--out", out, "--threads", str(threads), "--quiet", "--set", "/numerics/scheme=" + scheme]
+    if scheme != "disph-smoothed":  # the kernel-gradient correction of the 2-D scene is a ③ option
+        cmd += ["--set", "/numerics/gradient_correction=false"]
     for s in sets:
         cmd += ["--set", s]
     with open(os.path.join(out, "command.json"), "w") as f:

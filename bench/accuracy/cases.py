@@ -146,7 +146,10 @@ class ViscousRti(Case):
     error_name = "|sigma_fit / sigma_exact - 1|"
 
     def level_sets(self, f):
-        return ["/regions/0/spacing=%r" % self.spacing(f), "/regions/1/spacing=%r" % self.spacing(f)]
+        # Measured without the kernel-gradient correction the scene now has on (it is a ③-only option, and
+        # the sweep compares every scheme on the same numerics; docs/rti.md gives the corrected rates).
+        return ["/regions/0/spacing=%r" % self.spacing(f), "/regions/1/spacing=%r" % self.spacing(f),
+                "/numerics/gradient_correction=false"]
 
     def error(self, out, cfg, f):
         r = rti.analyse(out, cfg["scheme"])
