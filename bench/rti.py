@@ -28,6 +28,7 @@ temperature at four times), NAME = rti-results unless --name is given.  Runs go 
 import argparse
 import csv
 import glob
+import itertools
 import json
 import math
 import os
@@ -96,14 +97,24 @@ def layer_materials(s):
 
 
 def interface_mode(s, light, k):
-    """Complex Fourier coefficient at wavenumber k of the light material's column height
-    h(x) = y_bottom + (volume of light material above x per unit width): the sum over its particles,
-    (2/A) Σ_j ΔV_j exp(-i k x_j), A the horizontal area. No binning, so the lattice does not alias
-    into the low modes; |coefficient| is the interface amplitude of that mode."""
+    """Complex Fourier coefficient at the horizontal wavevector k ((k_x,) in 2-D, (k_x, k_y) in 3-D) of the
+    light material's column height h = z_bottom + (volume of light material above the point per unit area):
+    the sum over its particles, (2/A) Σ_j ΔV_j exp(-i k·x_j), A the horizontal area. No binning, so the
+    lattice does not alias into the low modes; |coefficient| is the amplitude of the wave cos(k·x)."""
     sel = s.mat == light
     dv = s.m[sel] / s.rho[sel]
     area = (s.hi[0] - s.lo[0]) * (np.prod(s.hi[1:s.up] - s.lo[1:s.up]) if s.dim == 3 else 1.0)
-    return 2.0 * np.sum(dv * np.exp(-1j * k * s.x[sel, 0])) / area
+    phase = sum(k[a] * s.x[sel, a] for a in range(len(k)))
+    return 2.0 * np.sum(dv * np.exp(-1j * phase)) / area
+
+
+def mode_amplitude(s, light, k):
+    """Amplitude of the seeded interface mode: the wave cos(k·x) plus, in 3-D, its mirror (k_x, -k_y), so that
+    a product cos(k_x x) cos(k_y y) = ½[cos(k·x) + cos(k'·x)] of amplitude A gives A (and one oblique wave its own)."""
+    a = abs(interface_mode(s, light, k))
+    if len(k) == 2 and k[0] != 0 and k[1] != 0:
+        a += abs(interface_mode(s, light, (k[0], -k[1])))
+    return a
 
 
 def mean_interface(s, light):
@@ -113,12 +124,19 @@ def mean_interface(s, light):
 
 
 def seeded_mode(s, light, dx):
-    """The mode n (k = 2πn/L) with the largest initial interface amplitude, n up to L/(4Δx)."""
-    length = s.hi[0] - s.lo[0]
-    nmax = max(1, int(length / (4 * dx)))
-    amps = [abs(interface_mode(s, light, 2 * math.pi * n / length)) for n in range(1, nmax + 1)]
-    n = int(np.argmax(amps)) + 1
-    return 2 * math.pi * n / length, n
+    """The horizontal wavevector k = 2π(n/L_x[, m/L_y]) with the largest initial interface amplitude, each
+    index up to L/(4Δx); returns k and the mode numbers."""
+    lengths = [s.hi[a] - s.lo[a] for a in range(s.up)]
+    ranges = [range(0, max(1, int(L / (4 * dx))) + 1) for L in lengths]
+    best = None
+    for n in itertools.product(*ranges):
+        if not any(n):
+            continue
+        k = tuple(2 * math.pi * n[a] / lengths[a] for a in range(len(n)))
+        amp = mode_amplitude(s, light, k)
+        if best is None or amp > best[0]:
+            best = (amp, k, n)
+    return best[1], best[2]
 
 
 def noise(s, sel, mean_interface, band):
@@ -179,7 +197,8 @@ def analyse(out, scheme):
     heavy, light = layer_materials(s0)
     names = spec["materials"]
     dx0 = np.median(s0.h) / spec["numerics"]["h_factor"]
-    k, n_mode = seeded_mode(s0, light, dx0)
+    k_vec, n_mode = seeded_mode(s0, light, dx0)
+    k = math.hypot(*k_vec)
     g = abs(spec["physics"]["gravity"][s0.up])
     z_top = s0.x[:, s0.up].max() + 0.5 * dx0
     mean_if = mean_interface(s0, light)
@@ -193,7 +212,7 @@ def analyse(out, scheme):
                          boundary_kind(spec, axis, "lower"), boundary_kind(spec, axis, "upper"))
     ts, amp, rows = [], [], []
     for s in snaps:
-        a = abs(interface_mode(s, light, k))
+        a = mode_amplitude(s, light, k_vec)
         band = 2.0 * np.median(s.h)
         z_if = mean_interface(s, light)
         nh = noise(s, s.mat == heavy, z_if, band)
@@ -306,10 +325,10 @@ def write_report(results, args, wall, path):
     A("")
     A("## Scene and linear theory")
     A("")
-    A("Seeded mode n = %d, λ = %.4g m (k = %.4g 1/m); densities at the interface ρ_iron = %.1f, "
+    A("Seeded mode n = %s, λ = %.4g m (k = %.4g 1/m); densities at the interface ρ_iron = %.1f, "
       "ρ_silicate = %.1f kg/m³ (Atwood number %.3f); g = %.3g m/s²; layer depths above/below the interface "
       "%.4g / %.4g m; viscosities %s Pa s; Δx = %.4g m." % (
-          r0["mode"], r0["lambda"], r0["k"], r0["rho_h"], r0["rho_l"], (r0["rho_h"] - r0["rho_l"]) / (r0["rho_h"] + r0["rho_l"]),
+          ", ".join(map(str, r0["mode"])), r0["lambda"], r0["k"], r0["rho_h"], r0["rho_l"], (r0["rho_h"] - r0["rho_l"]) / (r0["rho_h"] + r0["rho_l"]),
           r0["g"], r0["depths"][0], r0["depths"][1], "%g / %g" % r0["eta"], r0["dx"]))
     A("")
     A("Linear growth rates (physics.md §5.6): inviscid with finite layers (rigid boundaries) %s 1/s; "
