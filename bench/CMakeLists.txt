@@ -14,3 +14,8 @@ target_link_libraries(disph-accuracy-case PRIVATE disph_engine disph_warnings CL
 target_include_directories(disph-accuracy-case PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(disph-accuracy-case PRIVATE DISPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(disph-accuracy-case PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+
+add_executable(disph-diffusion-stiffness diffusion_stiffness.cpp)
+target_link_libraries(disph-diffusion-stiffness PRIVATE disph_core disph_warnings)
+target_include_directories(disph-diffusion-stiffness PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+set_target_properties(disph-diffusion-stiffness PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)

@@ -3,6 +3,7 @@
 
 #include "disph/hydro/drivers.hpp"
 #include "disph/hydro/smoothing_length_kern.hpp"
+#include "disph/kernels/diffusion_stiffness.hpp"
 #include "disph/kernels/kernel.hpp"
 #include "disph/sim/parallel_error.hpp"
 
@@ -427,9 +428,11 @@ TimeStep Simulation<Dim>::next_timestep(double t_next, Limiter clip_reason) cons
     // The full stress diffuses compression with η + (ζ + (1 − 2/D)η) = 3η, three times the shear rate: its
     // step is a third (the discrete spectral radius is 2.5–2.8 times the Laplacian's at h = 1.3–2 Δx).
     const double viscous_stiffness = sc_.physics.viscous_stress == PhysicsSpec::ViscousStress::full ? 3.0 : 1.0;
+    // The kernel's Laplacian stiffness relative to Wendland C2's (1 for C2), kernels/diffusion_stiffness.hpp.
+    const double kernel_scale = kernels::diffusion_step_scale(sc_.numerics.kernel, Dim);
     const DiffusionLimits diff{sc_.physics.viscosity ? eta_.data() : nullptr, conducts() ? kappa_.data() : nullptr,
-                               sc_.numerics.viscous_factor / viscous_stiffness, sc_.numerics.conduction_factor,
-                               sc_.numerics.inertia_factor};
+                               sc_.numerics.viscous_factor / viscous_stiffness * kernel_scale,
+                               sc_.numerics.conduction_factor * kernel_scale, sc_.numerics.inertia_factor};
     TimeStep ts = stable_timestep(p_, sc_.numerics.cfl, sc_.numerics.force_factor, diff);
     if (!(ts.dt > 0.0) || !std::isfinite(ts.dt))
         throw SimulationError("bad-timestep", "no finite positive time step (dt = " + std::to_string(ts.dt) + ")");
