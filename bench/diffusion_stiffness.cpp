@@ -1,5 +1,6 @@
 // Spectral radius h² λ_max of the normalised Brookshaw Laplacian (transport_kern.hpp) per kernel, lattice and
-// h_factor, and the continuum value 2 h² ∫|F| dV, as CSV (bench/README-diffusion-stiffness in docs/stability.md).
+// h_factor, and the continuum value 2 h² ∫|F| dV, as CSV
+// (bench/README.md, "Diffusion stiffness"; written to docs/diffusion-stiffness.csv).
 #include "support/lattice_stiffness.hpp"
 
 #include <cstdio>

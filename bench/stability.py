@@ -44,10 +44,11 @@ SQUARE = ("square-2d.json", ["/stop/time=0.5"])
 
 
 class Case:
-    def __init__(self, cid, axis, value, base, sets, checks, cheap=True, timeout=120, note=""):
+    def __init__(self, cid, axis, value, base, sets, checks, cheap=True, timeout=120, note="", finish=False):
         self.id, self.axis, self.value = cid, axis, value
         self.base, self.sets = base, list(base[1]) + list(sets)
         self.checks, self.cheap, self.timeout, self.note = checks, cheap, timeout, note
+        self.finish = finish  # a named stop fails too: the case is stable by construction
 
 
 # Bounds (asserted). A fluid at rest between walls must stay at rest; a fluid between walls must not
@@ -57,6 +58,10 @@ class Case:
 AT_REST = {"max_mach": 1e-3, "penetration": 0.0}
 IN_WALLS = {"penetration": 0.0}
 CLOSED = {"momentum": 1e-12, "energy": 1e-3}
+# Conduction between adiabatic walls conserves the energy up to the integrator: 1 % admits what the stable
+# runs show (0.14 % for the temperature wave with Wendland C2, 0.23 % for the temperature step with C4 and C6),
+# not an unstable diffusion step (> 100 %).
+DIFFUSING = {"penetration": 0.0, "energy": 1e-2}
 
 
 def cases():
@@ -121,6 +126,19 @@ def cases():
         out.append(Case("conductivity-%g" % k, "conductivity [W/(m K)]", "%g" % k, IRON,
                         ["/regions/0/temperature=3500 + 500*cos(_pi*y/1000)", "/physics/isothermal=false",
                          "/physics/conduction=true", "/materials/0/conductivity=%g" % k], IN_WALLS))
+    # Kernel-aware diffusion steps (docs/physics.md, "Time integration"): the stiffer Wendland C4 and C6 at
+    # h_factor 1.6 with the default step factors, on the shear flow above and on a temperature step (it
+    # excites the stiffest modes) in a 20 x 20 box (fewer particles see the adiabatic walls, whose zero
+    # conductivity softens the operator). With the step of C2 their explicit diffusion is unstable
+    # (λ_max Δt = 1.09 and 1.35 > 1): all four stop at eos-range or gain > 100 % energy, so they must finish.
+    for kernel in ("wendland-c4", "wendland-c6"):
+        k16 = ["/numerics/kernel=" + kernel, "/numerics/h_factor=1.6"]
+        out.append(Case("kernel-%s-viscosity" % kernel, "kernel (diffusion step)", "%s, h = 1.6 Δx, η = 1e11" % kernel,
+                        IRON, shear + ["/materials/0/viscosity=1e11"] + k16, AT_REST, finish=True))
+        out.append(Case("kernel-%s-conduction" % kernel, "kernel (diffusion step)", "%s, h = 1.6 Δx, k = 1e13" % kernel,
+                        IRON, ["/regions/0/spacing=50", "/regions/0/temperature=y < 500 ? 3000 : 4000",
+                               "/physics/isothermal=false", "/physics/conduction=true",
+                               "/materials/0/conductivity=1e13"] + k16, DIFFUSING, finish=True))
     # A pressure jump of up to six orders of magnitude at uniform density (blast waves).
     for ratio in (1e2, 1e4, 1e6):
         for scheme in ("disph-smoothed", "disph-raw", "disph-iterative", "ssph"):
@@ -184,7 +202,7 @@ def run_case(c, exe, outroot):
     if code not in (0, 3):
         return dict(res, verdict="FAIL", outcome="exit %d: %s" % (code, err[-1] if err else ""))
     if not snaps:
-        return dict(res, verdict="FAIL" if code == 0 else "PASS",
+        return dict(res, verdict="FAIL" if code == 0 or c.finish else "PASS",
                     outcome=("stopped at the initial state: %s" % reason) if code == 3 else "no snapshot")
     for s in snaps:
         ok, field = snapshot_finite(s)
@@ -192,7 +210,7 @@ def run_case(c, exe, outroot):
             return dict(res, verdict="FAIL", outcome="non-finite %s in %s" % (field, os.path.basename(s)))
     if code == 3:
         msg = runinfo.get("message", "")
-        return dict(res, verdict="PASS", outcome="stopped: %s (%s); last snapshot %s finite" % (
+        return dict(res, verdict="FAIL" if c.finish else "PASS", outcome="stopped: %s (%s); last snapshot %s finite" % (
             reason, msg[:90], os.path.basename(snaps[-1])))
     diag = read_diagnostics(os.path.join(out, "diagnostics.csv"))
     m = measures(diag, snaps)

@@ -1,3 +1,5 @@
+// The kernel stiffness constants of the diffusion time steps (kernels/diffusion_stiffness.hpp) against the
+// spectral radii of the normalised Brookshaw Laplacian on lattices and against the continuum integral.
 #include "disph/kernels/diffusion_stiffness.hpp"
 
 #include "support/lattice_stiffness.hpp"
@@ -5,7 +7,6 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
-#include <string>
 
 using namespace disph;
 using kernels::KernelType;
@@ -43,27 +44,38 @@ void check_against_lattices() {
     }
 }
 
+// σ_K against the continuum 2 h² ∫|F| dV by quadrature: equal for the Wendland kernels (their closed forms),
+// above it for the cubic spline, whose lattice radii exceed the continuum value.
+template <int Dim>
+void check_against_continuum() {
+    for (const KernelType type : all_kernels) {
+        const double continuum = kernels::with_kernel<Dim>(
+            type, [](auto kernel) { return stiffness::continuum_stiffness<Dim, decltype(kernel)>(); });
+        const double sigma = kernels::diffusion_stiffness(type, Dim);
+        INFO("dimension " << Dim << ", kernel " << static_cast<int>(type));
+        if (type == KernelType::cubic_spline)
+            CHECK(sigma > continuum);
+        else
+            CHECK(sigma == Approx(continuum).epsilon(1e-9));
+    }
+}
+
 }  // namespace
 
-TEST_CASE("diffusion stiffness bounds the lattice spectral radii of the Brookshaw Laplacian, 2-D", "[kernels][stiffness]") {
+TEST_CASE("diffusion stiffness bounds the lattice spectral radii of the Brookshaw Laplacian, 2-D",
+          "[kernels][stiffness]") {
     check_against_lattices<2>();
 }
 
-TEST_CASE("diffusion stiffness bounds the lattice spectral radii of the Brookshaw Laplacian, 3-D", "[kernels][stiffness]") {
+TEST_CASE("diffusion stiffness bounds the lattice spectral radii of the Brookshaw Laplacian, 3-D",
+          "[kernels][stiffness]") {
     check_against_lattices<3>();
 }
 
-TEST_CASE("diffusion stiffness of the Wendland kernels is the continuum 2 h^2 integral of |F|", "[kernels][stiffness]") {
-    using namespace kernels;
-    CHECK(diffusion_stiffness(KernelType::wendland_c2, 2) == Approx(stiffness::continuum_stiffness<2, WendlandC2<2>>()).epsilon(1e-9));
-    CHECK(diffusion_stiffness(KernelType::wendland_c4, 2) == Approx(stiffness::continuum_stiffness<2, WendlandC4<2>>()).epsilon(1e-9));
-    CHECK(diffusion_stiffness(KernelType::wendland_c6, 2) == Approx(stiffness::continuum_stiffness<2, WendlandC6<2>>()).epsilon(1e-9));
-    CHECK(diffusion_stiffness(KernelType::wendland_c2, 3) == Approx(stiffness::continuum_stiffness<3, WendlandC2<3>>()).epsilon(1e-9));
-    CHECK(diffusion_stiffness(KernelType::wendland_c4, 3) == Approx(stiffness::continuum_stiffness<3, WendlandC4<3>>()).epsilon(1e-9));
-    CHECK(diffusion_stiffness(KernelType::wendland_c6, 3) == Approx(stiffness::continuum_stiffness<3, WendlandC6<3>>()).epsilon(1e-9));
-    // The cubic spline's lattice radii exceed its continuum value, so its constant lies above it.
-    CHECK(diffusion_stiffness(KernelType::cubic_spline, 2) > stiffness::continuum_stiffness<2, CubicSpline<2>>());
-    CHECK(diffusion_stiffness(KernelType::cubic_spline, 3) > stiffness::continuum_stiffness<3, CubicSpline<3>>());
+TEST_CASE("diffusion stiffness of the Wendland kernels is the continuum 2 h^2 integral of |F|",
+          "[kernels][stiffness]") {
+    check_against_continuum<2>();
+    check_against_continuum<3>();
 }
 
 TEST_CASE("the diffusion step scale leaves Wendland C2 exactly unchanged and shortens the stiffer kernels",

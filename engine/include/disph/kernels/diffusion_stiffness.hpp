@@ -2,8 +2,8 @@
 //
 // The normalised Brookshaw Laplacian of transport_kern.hpp, L u_i = Σ_j 2 ΔV_j |F_ij| (u_i − u_j) / N_i, has
 // a spectral radius λ_max = σ_K / h² with σ_K set by the kernel shape: 2 h² ∫|F| dV in the continuum
-// (k → ∞ of the symbol 2∫|F|(1 − cos k·x) dV, N = 1), on lattices within a few per cent of it (docs/stability.md,
-// "Diffusion stiffness", from bench/diffusion_stiffness.cpp). The kick–drift–kick step with the stored rate is
+// (k → ∞ of the symbol 2∫|F|(1 − cos k·x) dV, N = 1), on lattices within a few per cent of it
+// (docs/diffusion-stiffness.csv from bench/diffusion_stiffness.cpp). The kick–drift–kick step with the stored rate is
 // stable for λ_max Δt < 1 (docs/physics.md, "Time integration"), so Δt ≤ C h²/ν · σ_C2/σ_K gives every kernel
 // the margin C σ_C2 = 0.875 at the default C = 0.125 that Wendland C2 has, and leaves C2's step unchanged.
 #pragma once
