@@ -33,8 +33,18 @@ HELD_OUT = [
     ("uniform pressure 3-D, preset draft", "uniform-pressure-3d.json", ["/numerics/preset=draft"]),
     ("uniform pressure 3-D, viscosity", "uniform-pressure-3d.json",
      ["/physics/isothermal=false", "/physics/viscosity=true", "/materials/0/viscosity=1e3", "/stop/time=0.05"]),
+    ("RTI iron-silicate 2-D, gradient correction", "rti-iron-silicate-2d.json",
+     ["/numerics/gradient_correction=true", "/stop/time=50"]),
+    ("RTI iron-silicate 3-D, gradient correction", "rti-iron-silicate-3d.json",
+     ["/numerics/gradient_correction=true", "/stop/time=6"]),
+    ("RTI iron-silicate 2-D, full viscous stress", "rti-iron-silicate-2d.json",
+     ["/physics/viscous_stress=full", "/stop/time=20"]),
+    ("uniform pressure 3-D, viscosity, full stress", "uniform-pressure-3d.json",
+     ["/physics/isothermal=false", "/physics/viscosity=true", "/physics/viscous_stress=full",
+      "/materials/0/viscosity=1e3", "/stop/time=0.05"]),
 ]
 QUANTITIES = [("steps", "steps"), ("cpu_seconds", "CPU time"), ("cpu_seconds_at_speed", "CPU time at the machine's speed"),
+              ("cpu_seconds_rebuilt_at_speed", "upper bound (list rebuilt every step) at the machine's speed"),
               ("wall_seconds", "wall time"), ("memory_bytes", "peak memory")]
 # A calibration scene (fit.py's "2-D") run next to each held-out scene: its measured over its predicted stepping
 # cost is how much slower the shared machine was at that moment than when the model was fitted.
@@ -78,11 +88,14 @@ def main():
             raise SystemExit("%s: particle count %s, estimate %s" % (name, r["particles"], est["particles"]))
         slowdown = machine_slowdown(exe, args.repeat)
         est["cpu_seconds_at_speed"] = est["cpu_seconds"] * slowdown
+        est["cpu_seconds_rebuilt_at_speed"] = est["if_rebuilt_every_step"]["cpu_seconds"] * slowdown
         measured = {"steps": r["steps"], "cpu_seconds": run["cpu"], "cpu_seconds_at_speed": run["cpu"],
+                    "cpu_seconds_rebuilt_at_speed": run["cpu"],
                     "wall_seconds": run["wall"], "memory_bytes": run["rss"]}
         row = {"scene": name, "command": shell_line(spec, sets, 1, ["--out", "OUT"]),
                "fluid": est["particles"]["fluid"], "wall": est["particles"]["wall"],
-               "neighbors": est["features"]["neighbors"], "limiter": est["limiter"]}
+               "neighbors": est["features"]["neighbors"], "adaptive_h": est["features"]["adaptive_h"],
+               "limiter": est["limiter"]}
         for key, _ in QUANTITIES:
             row[key + "_predicted"] = est[key]
             row[key + "_measured"] = measured[key]
@@ -108,6 +121,26 @@ def pct(x):
     return "%+.0f %%" % (100 * x)
 
 
+def measured_over_central(r):
+    return r["cpu_seconds_measured"] / r["cpu_seconds_at_speed_predicted"]
+
+
+def bound_summary(rows):
+    """Where the measured CPU time falls against [central, upper bound], both at the machine's speed."""
+    below = [r for r in rows if r["cpu_seconds_at_speed_error"] > 0]
+    above = [r for r in rows if r["cpu_seconds_rebuilt_at_speed_error"] < 0]
+    fixed_above = [r["scene"] for r in above if not r["adaptive_h"]]
+    return ("At the machine's speed the measured CPU time lies between the two in %d of %d scenes, below the "
+            "central estimate in %d and above the bound in %d (%d with adaptive h%s)." % (
+                len(rows) - len(below) - len(above), len(rows), len(below), len(above), len(above) - len(fixed_above),
+                "; fixed h: " + ", ".join(fixed_above) if fixed_above else ""))
+
+
+def adaptive_range(rows):
+    ratios = [measured_over_central(r) for r in rows if r["adaptive_h"]]
+    return "%.1f–%.1f" % (min(ratios), max(ratios))
+
+
 def write_report(args, model, rows):
     L = ["# Cost estimates before a run: the model and its prediction error", "",
          "`disph-run --estimate SPEC [--set ...] [--threads N]` and `POST /v1/validate` (under `estimate`) predict "
@@ -115,17 +148,22 @@ def write_report(args, model, rows):
          "forces), which gives the exact particle count and the initial stable time step with all its limiters "
          "(CFL, force, viscous, conduction). Steps = the steps to `/stop/time` at that step, landing on every "
          "output time, or `/stop/steps`. Time = set-up + snapshots + particle-steps × cost per particle-step / "
-         "threads, the cost from the fitted model below. Memory = a + b N per dimension (N = fluid + wall "
-         "particles).", "",
+         "threads, the cost from the fitted model below, with the neighbour list built once as at rest; "
+         "`if_rebuilt_every_step` gives the cost per particle-step, CPU and wall time if it is rebuilt every "
+         "step instead, the most a run with fixed h can rebuild it (one evaluation per step). Memory = a + b N "
+         "per dimension (N = fluid + wall particles).", "",
          "## Model", "",
-         "Fitted by `bench/cost_model/fit.py` (%s; %s) to %d calibration scenes, all uniform-pressure boxes at "
-         "rest (2-D and 3-D, three resolutions, kernels, h/Δx from 1.0 to 1.7, schemes, terms, with and "
-         "without walls), written to `engine/data/cost-model.json` and compiled into the engine. Calibration "
+         "Fitted by `bench/cost_model/fit.py` (%s; %s) to %d calibration scenes, all uniform-pressure boxes "
+         "(2-D and 3-D, three resolutions, kernels, h/Δx from 1.0 to 1.7, schemes, terms, with and without "
+         "walls) at rest but four fully periodic ones translating at 20 km/s, whose particles cross the skin "
+         "every step and so rebuild the list every step (f_rebuild = 1; nothing else changes under a uniform "
+         "translation). Written to `engine/data/cost-model.json` and compiled into the engine. Calibration "
          "data: `docs/cost-model-calibration.csv`. Cost per fluid particle-step, CPU seconds on one thread, with "
          "n the neighbour-list pairs per fluid particle:" % (
              model["version"], model["provenance"]["machine"], model["provenance"]["calibration_scenes"]), "",
          "    c = c_s / N_fluid + c_p + n (c_n + c_η [viscosity] + c_k [conduction] + c_AV [artificial viscosity]"
-         " + c_h [adaptive h] + c_① [disph-iterative] + c_w N_wall/N_fluid)", "",
+         " + c_h [adaptive h] + c_① [disph-iterative] + c_C [gradient correction] + c_σ [full viscous stress]"
+         " + c_w N_wall/N_fluid + c_r f_rebuild)", "",
          "| coefficient | 2-D | 3-D |", "|---|---|---|"]
     for key in model["cost_seconds"]["2"]:
         unit, scale = ("µs per step", 1e6) if key == "per_step" else ("ns", 1e9)
@@ -149,8 +187,10 @@ def write_report(args, model, rows):
           "inflates even the CPU time), %s. Error = predicted / measured − 1. Per-scene data and commands: "
           "`docs/cost-model.csv`. 'At the machine's speed' scales the prediction by the slowdown measured on a "
           "calibration scene (fit.py's '2-D', 1000 steps) run just before each scene: it separates the model's "
-          "error from the machine's load." % (args.repeat, platform.machine(), os.cpu_count(), args.load[0], args.load[1],
-                                      time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())),
+          "error from the machine's load. 'Upper bound' is the estimate's `if_rebuilt_every_step` CPU time at "
+          "the machine's speed: an error above 0 means the run stayed within it." % (
+              args.repeat, platform.machine(), os.cpu_count(), args.load[0], args.load[1],
+              time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())),
           "", "| quantity | median \\|error\\| | worst error | worst scene |", "|---|---|---|---|"]
     for key, label in QUANTITIES:
         errs = [(abs(r[key + "_error"]), r[key + "_error"], r["scene"]) for r in rows]
@@ -159,22 +199,27 @@ def write_report(args, model, rows):
     L += ["", "Particle counts: predicted exactly in every scene (the estimate builds the scene; check.py stops "
           "otherwise).", "",
           "| scene | particles (fluid + wall) | n | steps pred. / meas. | CPU s pred. / meas. | slowdown "
-          "| wall s pred. / meas. | memory MB pred. / meas. |", "|---|---|---|---|---|---|---|---|"]
+          "| CPU s upper bound at speed | wall s pred. / meas. | memory MB pred. / meas. |",
+          "|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
-        L.append("| %s | %d + %d | %.1f | %d / %d (%s) | %.2f / %.2f (%s) | %.2f (%s) | %.2f / %.2f (%s) | %.1f / %.1f (%s) |" % (
+        L.append("| %s | %d + %d | %.1f | %d / %d (%s) | %.2f / %.2f (%s) | %.2f (%s) | %.2f (%s) | %.2f / %.2f (%s) "
+                 "| %.1f / %.1f (%s) |" % (
             r["scene"], r["fluid"], r["wall"], r["neighbors"], r["steps_predicted"], r["steps_measured"],
             pct(r["steps_error"]), r["cpu_seconds_predicted"], r["cpu_seconds_measured"], pct(r["cpu_seconds_error"]),
             r["machine_slowdown"], pct(r["cpu_seconds_at_speed_error"]),
+            r["cpu_seconds_rebuilt_at_speed_predicted"], pct(r["cpu_seconds_rebuilt_at_speed_error"]),
             r["wall_seconds_predicted"], r["wall_seconds_measured"], pct(r["wall_seconds_error"]),
             r["memory_bytes_predicted"] / 1e6, r["memory_bytes_measured"] / 1e6, pct(r["memory_bytes_error"])))
     L += ["", "## What the model does not see", "",
-          "* **Motion.** The calibration scenes are at rest: the Verlet list is built once. In a flow the list "
-          "is rebuilt whenever a particle has moved by the skin, and the estimate cannot know how often that "
-          "will be from the initial state (Sod starts at rest). Shock and mixing runs therefore cost more than "
-          "predicted; the time step also shrinks as velocities grow, so their step counts are low too.",
+          "* **Motion.** In a flow the list is rebuilt whenever a particle has moved by the skin, and the "
+          "estimate cannot know how often that will be from the initial state (Sod starts at rest): the "
+          "central estimate assumes none, the upper bound one per step (`c_r`, fitted on the translating "
+          "boxes). %s The time step also shrinks as velocities grow, so the step counts of shock runs are "
+          "low too." % bound_summary(rows),
           "* **Adaptive h away from rest.** At rest the Newton update of h converges at once; where the density "
-          "varies (the square, Sod) it iterates and moves h, which also triggers list rebuilds: the adaptive-h "
-          "scenes above cost 1.3–2.5 times the prediction.",
+          "varies (the square, Sod) it iterates, and each iteration may rebuild the list, so the one-rebuild "
+          "bound does not hold for it: the adaptive-h scenes above cost %s times the central prediction at the "
+          "machine's speed." % adaptive_range(rows),
           "* **Iterations of disph-iterative.** At rest one fixed-point iteration per step suffices once warm; "
           "in a flow (or at a free surface, where ① may not converge at all) it takes more. The estimate "
           "stops with the run's own error when the initial state cannot be evaluated.",

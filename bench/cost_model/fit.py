@@ -5,8 +5,11 @@ engine/data/cost-model.json (compiled into the engine) and docs/cost-model-calib
 Cost per fluid particle-step (CPU seconds, one thread), with n = neighbour-list pairs per fluid particle,
 one set of coefficients per dimension D:
     c = c_s / N_fluid + c_p + n (c_n + c_eta [viscosity] + c_k [conduction] + c_AV [AV] + c_h [adaptive h] + c_1 [disph-iterative]
-                 + c_w N_wall / N_fluid)
+                 + c_C [gradient correction] + c_sigma [full viscous stress] + c_w N_wall / N_fluid
+                 + c_r f_rebuild)
 measured per scene as (CPU(S steps) - CPU(1 step)) / (N_fluid (S - 1)), so set-up and snapshots cancel.
+f_rebuild, the neighbour-list builds per step, is 0 in the scenes at rest and 1 in uniformly translating
+periodic boxes; the estimate's central value is at rest, its upper bound rebuilds every step.
 Set-up and snapshots: CPU = s_0 + N (s_1 + s_snap n_snapshots) over the 1-step runs and runs with ten
 extra snapshots. Peak memory: RSS = a_D + b_D N per dimension. N = fluid + wall particles. The features
 of each scene are those `disph-run --estimate` reports, so the fit and the prediction see the same thing.
@@ -32,6 +35,9 @@ VISC = ["/physics/viscosity=true", "/materials/0/viscosity=1e3"]
 COND = ["/physics/conduction=true", "/materials/0/conductivity=1e3"]
 DRAFT = ["/numerics/resolution_factor=2"]
 ADAPTIVE = ["/numerics/smoothing_length=adaptive"]
+CORRECTED = ["/numerics/gradient_correction=true"]
+FULL_STRESS = VISC + ["/physics/viscous_stress=full"]
+FINE = ["/numerics/resolution_factor=0.5"]
 CALIBRATION = [
     ("2-D", UP2, []),
     ("2-D SSPH", UP2, ["/numerics/scheme=ssph"]),
@@ -47,10 +53,10 @@ CALIBRATION = [
     ("2-D Wendland C4", UP2, ["/numerics/kernel=wendland-c4"]),
     ("2-D periodic, no walls", UP2, ['/boundaries/y="periodic"']),
     ("2-D adaptive h", UP2, ADAPTIVE),
-    ("2-D fine, adaptive h, no walls", UP2, ADAPTIVE + ["/numerics/resolution_factor=0.5", '/boundaries/y="periodic"']),
+    ("2-D fine, adaptive h, no walls", UP2, ADAPTIVE + FINE + ['/boundaries/y="periodic"']),
     ("2-D coarse", UP2, DRAFT),
-    ("2-D fine", UP2, ["/numerics/resolution_factor=0.5"]),
-    ("2-D fine, viscosity", UP2, ["/numerics/resolution_factor=0.5"] + VISC),
+    ("2-D fine", UP2, FINE),
+    ("2-D fine, viscosity", UP2, FINE + VISC),
     ("3-D coarse", UP3, DRAFT),
     ("3-D", UP3, []),
     ("3-D coarse, viscosity", UP3, DRAFT + VISC),
@@ -64,6 +70,24 @@ CALIBRATION = [
     ("3-D coarse, viscosity + conduction", UP3, DRAFT + VISC + COND),
     ("3-D coarse, h = 1.6 dx", UP3, DRAFT + ["/numerics/h_factor=1.6"]),
     ("3-D coarse, periodic, no walls", UP3, DRAFT + ['/boundaries/z="periodic"']),
+    ("2-D gradient correction", UP2, CORRECTED),
+    ("2-D fine, gradient correction", UP2, FINE + CORRECTED),
+    ("2-D viscosity, full stress", UP2, FULL_STRESS),
+    ("2-D fine, viscosity, full stress", UP2, FINE + FULL_STRESS),
+    ("3-D coarse, gradient correction", UP3, DRAFT + CORRECTED),
+    ("3-D, gradient correction", UP3, CORRECTED),
+    ("3-D coarse, viscosity, full stress", UP3, DRAFT + FULL_STRESS),
+    ("3-D, viscosity, full stress", UP3, FULL_STRESS),
+]
+# Uniform translation of a fully periodic box: nothing changes but the positions, and at 20 km/s every particle
+# moves several skins (0.1 h) per step, so the neighbour list is rebuilt every step (rebuild_fraction 1).
+MOVING_2D = ['/boundaries/y="periodic"', "/regions/0/velocity=[2e4, 0]"]
+MOVING_3D = ['/boundaries/z="periodic"', "/regions/0/velocity=[2e4, 0, 0]"]
+REBUILT_EVERY_STEP = [
+    ("2-D moving, periodic", UP2, MOVING_2D),
+    ("2-D fine, moving, periodic", UP2, FINE + MOVING_2D),
+    ("3-D coarse, moving, periodic", UP3, DRAFT + MOVING_3D),
+    ("3-D, moving, periodic", UP3, MOVING_3D),
 ]
 SNAPSHOT_SCENES = ["2-D", "2-D fine", "3-D"]
 EXTRA_SNAPSHOTS = 10
@@ -78,7 +102,10 @@ COST_TERMS = [
     ("per_neighbor_artificial_viscosity", lambda f: f["neighbors"] * f["artificial_viscosity"]),
     ("per_neighbor_adaptive_h", lambda f: f["neighbors"] * f["adaptive_h"]),
     ("per_neighbor_iterative", lambda f: f["neighbors"] * f["iterative"]),
+    ("per_neighbor_gradient_correction", lambda f: f["neighbors"] * f["gradient_correction"]),
+    ("per_neighbor_full_stress", lambda f: f["neighbors"] * f["full_stress"]),
     ("per_neighbor_wall", lambda f: f["neighbors"] * f["wall_ratio"]),
+    ("per_neighbor_rebuild", lambda f: f["neighbors"] * f["rebuild_fraction"]),
 ]
 
 
@@ -103,9 +130,11 @@ def main():
     exe = args.disph_run
 
     scenes = []
-    for name, spec, sets in CALIBRATION:
+    runs = [(c, 0.0) for c in CALIBRATION] + [(c, 1.0) for c in REBUILT_EVERY_STEP]
+    for (name, spec, sets), rebuild_fraction in runs:
         sets = BASE + sets
         est = estimate(exe, spec, sets)
+        est["features"]["rebuild_fraction"] = rebuild_fraction
         n_fluid, n_all = est["particles"]["fluid"], est["particles"]["fluid"] + est["particles"]["wall"]
         steps = max(20, int(TARGET_PARTICLE_STEPS[est["features"]["dimension"]] / n_fluid))
         one = best_of(args.repeat, lambda: measure(exe, spec, sets + ["/stop/steps=1"]))
@@ -174,12 +203,12 @@ def main():
         f.write("\n")
     with open(args.csv, "w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["scene", "spec", "overrides", "fluid", "all", "neighbors", "steps", "cost_measured_us",
-                    "cost_fitted_us", "rss_bytes"])
+        w.writerow(["scene", "spec", "overrides", "fluid", "all", "neighbors", "rebuilds_per_step", "steps",
+                    "cost_measured_us", "cost_fitted_us", "rss_bytes"])
         for s in scenes:
             w.writerow([s["name"], s["spec"], " ".join(s["sets"]), s["n_fluid"], s["n_all"],
-                        "%.2f" % s["features"]["neighbors"], s["steps"], "%.4f" % (1e6 * s["cost"]),
-                        "%.4f" % (1e6 * s["cost_fit"]), s["rss"]])
+                        "%.2f" % s["features"]["neighbors"], s["features"]["rebuild_fraction"], s["steps"],
+                        "%.4f" % (1e6 * s["cost"]), "%.4f" % (1e6 * s["cost_fit"]), s["rss"]])
     print(json.dumps(model, indent=2))
     print("cost per particle-step: relative error median %.1f %%, max %.1f %% over %d scenes" % (
         100 * median(rel), 100 * max(rel), len(scenes)), file=sys.stderr)

@@ -30,6 +30,8 @@ assert e["particles"] == r["particles"], (e["particles"], r["particles"])
 assert abs(e["steps"] - r["steps"]) <= 1 and r["steps"] > 20, (e["steps"], r["steps"])
 assert e["particle_steps"] == e["particles"]["fluid"] * e["steps"]
 assert e["limiter"] == "cfl" and e["threads"] == 1
+u = e["if_rebuilt_every_step"]
+assert u["cpu_seconds"] > e["cpu_seconds"] and u["cost_per_particle_step"] > e["cost_per_particle_step"], u
 PY
 
 "$run" "$spec" --estimate --set /numerics/preset=coarse >"$work/out.txt" 2>"$work/err.txt"; code=$?

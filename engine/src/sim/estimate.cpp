@@ -45,6 +45,8 @@ Estimate estimate_in(const Scenario& sc) {
     e.features.artificial_viscosity = sc.physics.artificial_viscosity;
     e.features.adaptive_h = sc.numerics.smoothing_length == NumericsSpec::SmoothingLength::adaptive;
     e.features.iterative = sc.numerics.scheme == Scheme::disph_iterative;
+    e.features.gradient_correction = sc.numerics.gradient_correction;
+    e.features.full_stress = sc.physics.viscosity && sc.physics.viscous_stress == PhysicsSpec::ViscousStress::full;
     return e;
 }
 
@@ -58,7 +60,8 @@ const nlohmann::json& cost_model() {
 }
 
 // c = c_s / N_fluid + c_p + n_ngb (c_n + c_η [η] + c_k [k] + c_AV [AV] + c_h [adaptive h] + c_① [①]
-//     + c_w N_wall/N_fluid), coefficients per dimension
+//     + c_C [gradient correction] + c_σ [full viscous stress] + c_w N_wall/N_fluid + c_r f_rebuild),
+// coefficients per dimension, f_rebuild the neighbour-list builds per step
 double cost_per_particle_step(const nlohmann::json& model, const CostFeatures& f) {
     const nlohmann::json& c = model.at("cost_seconds").at(std::to_string(f.dimension));
     const double per_neighbor = coefficient(c, "per_neighbor") +
@@ -67,7 +70,10 @@ double cost_per_particle_step(const nlohmann::json& model, const CostFeatures& f
                                 (f.artificial_viscosity ? coefficient(c, "per_neighbor_artificial_viscosity") : 0.0) +
                                 (f.adaptive_h ? coefficient(c, "per_neighbor_adaptive_h") : 0.0) +
                                 (f.iterative ? coefficient(c, "per_neighbor_iterative") : 0.0) +
-                                f.wall_ratio * coefficient(c, "per_neighbor_wall");
+                                (f.gradient_correction ? coefficient(c, "per_neighbor_gradient_correction") : 0.0) +
+                                (f.full_stress ? coefficient(c, "per_neighbor_full_stress") : 0.0) +
+                                f.wall_ratio * coefficient(c, "per_neighbor_wall") +
+                                f.rebuild_fraction * coefficient(c, "per_neighbor_rebuild");
     return coefficient(c, "per_step") / f.fluid + coefficient(c, "per_particle") + f.neighbors * per_neighbor;
 }
 
@@ -95,9 +101,14 @@ Estimate estimate_run(const Scenario& sc, int threads) {
     const double snapshots = static_cast<double>(sc.stop.time > 0.0 ? output_times(sc).size() + 1 : 2);  // with t = 0
     const double setup_seconds = coefficient(setup, "base") + coefficient(setup, "per_particle") * n_all +
                                  coefficient(setup, "per_particle_snapshot") * n_all * snapshots;
-    const double stepping = e.particle_steps * e.cost_per_particle_step;
-    e.cpu_seconds = setup_seconds + stepping;
-    e.wall_seconds = setup_seconds + stepping / (e.threads * model.at("parallel_efficiency").get<double>());
+    const double speedup = e.threads * model.at("parallel_efficiency").get<double>();
+    e.cpu_seconds = setup_seconds + e.particle_steps * e.cost_per_particle_step;
+    e.wall_seconds = setup_seconds + e.particle_steps * e.cost_per_particle_step / speedup;
+    CostFeatures rebuilt = e.features;
+    rebuilt.rebuild_fraction = 1.0;
+    e.cost_per_particle_step_rebuilt = cost_per_particle_step(model, rebuilt);
+    e.cpu_seconds_rebuilt = setup_seconds + e.particle_steps * e.cost_per_particle_step_rebuilt;
+    e.wall_seconds_rebuilt = setup_seconds + e.particle_steps * e.cost_per_particle_step_rebuilt / speedup;
     const nlohmann::json& memory = model.at("memory_bytes").at(std::to_string(sc.dimension));
     e.memory_bytes = static_cast<std::uint64_t>(std::llround(coefficient(memory, "base") + coefficient(memory, "per_particle") * n_all));
     return e;
@@ -115,10 +126,14 @@ nlohmann::json to_json(const Estimate& e) {
             {"cpu_seconds", e.cpu_seconds},
             {"wall_seconds", e.wall_seconds},
             {"threads", e.threads},
+            {"if_rebuilt_every_step", {{"cost_per_particle_step", e.cost_per_particle_step_rebuilt},
+                                       {"cpu_seconds", e.cpu_seconds_rebuilt},
+                                       {"wall_seconds", e.wall_seconds_rebuilt}}},
             {"features", {{"dimension", f.dimension}, {"fluid", f.fluid}, {"neighbors", f.neighbors}, {"wall_ratio", f.wall_ratio},
                           {"viscosity", f.viscosity}, {"conduction", f.conduction},
                           {"artificial_viscosity", f.artificial_viscosity}, {"adaptive_h", f.adaptive_h},
-                          {"iterative", f.iterative}}},
+                          {"iterative", f.iterative}, {"gradient_correction", f.gradient_correction},
+                          {"full_stress", f.full_stress}}},
             {"model_version", e.model_version}};
 }
 

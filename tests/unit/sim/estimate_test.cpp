@@ -73,3 +73,41 @@ TEST_CASE("Estimate: a term switched on costs more, the resolution factor scales
     CHECK(two.wall_seconds < plain.wall_seconds);
     CHECK(two.cpu_seconds == plain.cpu_seconds);
 }
+
+TEST_CASE("Estimate: gradient correction and full viscous stress cost more per particle-step", "[sim][estimate]") {
+    // Both add work per neighbour pair (the correction-matrix pass of ③; the full-stress pair term) at the same
+    // neighbour count, so the fitted model must price them above the same scene without them.
+    const std::vector<std::string> base = {"/regions/0/spacing=100", "/physics/isothermal=false"};
+    const auto cost = [&](const std::vector<std::string>& extra) {
+        auto sets = base;
+        sets.insert(sets.end(), extra.begin(), extra.end());
+        return estimate_run(parse_scenario(example("uniform-pressure-2d.json", sets)), 1);
+    };
+    const Estimate plain = cost({});
+    const Estimate corrected = cost({"/numerics/gradient_correction=true"});
+    CHECK(corrected.features.gradient_correction);
+    CHECK(corrected.features.neighbors == plain.features.neighbors);
+    CHECK(corrected.cost_per_particle_step > plain.cost_per_particle_step);
+
+    const std::vector<std::string> viscous = {"/physics/viscosity=true", "/materials/0/viscosity=1e3"};
+    const Estimate laplacian = cost(viscous);
+    auto full_sets = viscous;
+    full_sets.push_back("/physics/viscous_stress=full");
+    const Estimate full = cost(full_sets);
+    CHECK(full.features.full_stress);
+    CHECK_FALSE(laplacian.features.full_stress);
+    CHECK(full.cost_per_particle_step > laplacian.cost_per_particle_step);
+    // Without viscosity the stress form is irrelevant and must not be charged.
+    CHECK_FALSE(cost({"/physics/viscous_stress=full"}).features.full_stress);
+}
+
+TEST_CASE("Estimate: the bound with a list rebuild every step lies above the estimate at rest", "[sim][estimate]") {
+    const Estimate e = estimate_run(parse_scenario(example("uniform-pressure-2d.json", {"/regions/0/spacing=100"})), 2);
+    CHECK(e.features.rebuild_fraction == 0.0);
+    CHECK(e.cost_per_particle_step_rebuilt > e.cost_per_particle_step);
+    CHECK(e.cpu_seconds_rebuilt > e.cpu_seconds);
+    CHECK(e.wall_seconds_rebuilt > e.wall_seconds);
+    CHECK(e.wall_seconds_rebuilt < e.cpu_seconds_rebuilt);  // two threads
+    const json j = to_json(e);
+    CHECK(j.at("if_rebuilt_every_step").at("cpu_seconds").get<double>() == e.cpu_seconds_rebuilt);
+}

@@ -20,6 +20,9 @@ struct CostFeatures {
     bool viscosity = false, conduction = false, artificial_viscosity = false;
     bool adaptive_h = false;       // Newton iterations on h each step
     bool iterative = false;        // disph-iterative pays its fixed-point iterations (≈ one per step once warm)
+    bool gradient_correction = false;  // ③'s extra pass for C_i = M_i⁻¹ and the corrected force pairs
+    bool full_stress = false;      // viscosity with /physics/viscous_stress "full" (the central full-stress pair)
+    double rebuild_fraction = 0.0; // neighbour-list builds per step: 0 at rest, 1 in the estimate's upper bound
 };
 
 struct Estimate {
@@ -29,9 +32,12 @@ struct Estimate {
     std::uint64_t steps = 0;       // to /stop/time at the initial dt (landing on every output time), or /stop/steps
     double particle_steps = 0.0;   // n_fluid × steps
     CostFeatures features;
-    double cost_per_particle_step = 0.0;  // CPU seconds on one thread
+    double cost_per_particle_step = 0.0;  // CPU seconds on one thread, with the list built once (a scene at rest)
     double cpu_seconds = 0.0;      // set-up, snapshots and stepping, all threads together
     double wall_seconds = 0.0;     // set-up plus stepping on `threads` threads
+    // The same if the neighbour list is rebuilt every step (a flow whose particles cross the skin each step):
+    // the bound for rebuilds, which the initial state cannot predict (docs/cost-model.md).
+    double cost_per_particle_step_rebuilt = 0.0, cpu_seconds_rebuilt = 0.0, wall_seconds_rebuilt = 0.0;
     int threads = 1;
     std::uint64_t memory_bytes = 0;  // peak resident memory of disph-run
     std::string model_version;
