@@ -4,9 +4,9 @@ engine/data/cost-model.json (compiled into the engine) and docs/cost-model-calib
 
 Cost per fluid particle-step (CPU seconds, one thread), with n = neighbour-list pairs per fluid particle,
 one set of coefficients per dimension D:
-    c = c_s / N_fluid + c_p + n (c_n + c_eta [viscosity] + c_k [conduction] + c_AV [AV] + c_h [adaptive h] + c_1 [disph-iterative]
-                 + c_C [gradient correction] + c_sigma [full viscous stress] + c_w N_wall / N_fluid
-                 + c_r f_rebuild)
+    c = c_s / N_fluid + c_p + n (c_n + c_T [viscosity or conduction] + c_eta [viscosity] + c_k [conduction]
+                 + c_AV [AV] + c_h [adaptive h] + c_1 [disph-iterative] + c_C [gradient correction]
+                 + c_sigma [full viscous stress] + c_w N_wall / N_fluid + c_r f_rebuild)
 measured per scene as (CPU(S steps) - CPU(1 step)) / (N_fluid (S - 1)), so set-up and snapshots cancel.
 f_rebuild, the neighbour-list builds per step, is 0 in the scenes at rest and 1 in uniformly translating
 periodic boxes; the estimate's central value is at rest, its upper bound rebuilds every step.
@@ -97,6 +97,7 @@ COST_TERMS = [
     ("per_step", lambda f: 1.0 / f["fluid"]),
     ("per_particle", lambda f: 1.0),
     ("per_neighbor", lambda f: f["neighbors"]),
+    ("per_neighbor_transport", lambda f: f["neighbors"] * (f["viscosity"] or f["conduction"])),
     ("per_neighbor_viscosity", lambda f: f["neighbors"] * f["viscosity"]),
     ("per_neighbor_conduction", lambda f: f["neighbors"] * f["conduction"]),
     ("per_neighbor_artificial_viscosity", lambda f: f["neighbors"] * f["artificial_viscosity"]),

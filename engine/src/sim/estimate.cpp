@@ -59,12 +59,14 @@ const nlohmann::json& cost_model() {
     return model;
 }
 
-// c = c_s / N_fluid + c_p + n_ngb (c_n + c_η [η] + c_k [k] + c_AV [AV] + c_h [adaptive h] + c_① [①]
-//     + c_C [gradient correction] + c_σ [full viscous stress] + c_w N_wall/N_fluid + c_r f_rebuild),
-// coefficients per dimension, f_rebuild the neighbour-list builds per step
+// c = c_s / N_fluid + c_p + n_ngb (c_n + c_T [η or k] + c_η [η] + c_k [k] + c_AV [AV] + c_h [adaptive h]
+//     + c_① [①] + c_C [gradient correction] + c_σ [full viscous stress] + c_w N_wall/N_fluid + c_r f_rebuild),
+// coefficients per dimension, f_rebuild the neighbour-list builds per step; c_T is the transport pass that
+// viscosity and conduction share
 double cost_per_particle_step(const nlohmann::json& model, const CostFeatures& f) {
     const nlohmann::json& c = model.at("cost_seconds").at(std::to_string(f.dimension));
     const double per_neighbor = coefficient(c, "per_neighbor") +
+                                (f.viscosity || f.conduction ? coefficient(c, "per_neighbor_transport") : 0.0) +
                                 (f.viscosity ? coefficient(c, "per_neighbor_viscosity") : 0.0) +
                                 (f.conduction ? coefficient(c, "per_neighbor_conduction") : 0.0) +
                                 (f.artificial_viscosity ? coefficient(c, "per_neighbor_artificial_viscosity") : 0.0) +
