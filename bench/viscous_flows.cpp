@@ -53,13 +53,8 @@ int main(int argc, char** argv) {
         rows.push_back({"slab-conduction (plain sums)", n, test::slab_error(n, plain)});
     }
 
-    // η = 1e19 Pa s Couette across 100 km, top wall at 1e-9 m/s (3 cm/yr), Tait c0 = 1 km/s, n = 20.
-    test::ChannelSetup mantle;
-    mantle.L = 1e5;
-    mantle.rho = 1000.0;
-    mantle.nu = 1e19 / mantle.rho;
-    mantle.v0 = 1e-9;
-    mantle.c0 = 1000.0;
+    // η = 1e19 Pa s Couette across 100 km (test::mantle_couette_setup), n = 20.
+    const test::ChannelSetup mantle = test::mantle_couette_setup();
     struct VimRow { double xi; test::ProfileError e; };
     std::vector<VimRow> vim;
     for (const double xi : {1.0, 1e14, 1e17}) {

@@ -31,6 +31,19 @@ struct ChannelSetup {
     double v_max(Flow f) const { return f == Flow::poiseuille ? F * L * L / (8 * nu) : v0; }
 };
 
+// Mantle-like Couette flow (physics.md §2, the variable inertia method): η = 1e19 Pa s across L = 100 km, top
+// wall at 1e-9 m/s (3 cm/yr), ρ = 1000 kg/m³, Tait c0 = 1 km/s. The diffusion time L²/ν is 1e-6 s, so the
+// explicit viscous step is ~5e-10 s: a Myr would take ~6e22 steps.
+inline ChannelSetup mantle_couette_setup() {
+    ChannelSetup s;
+    s.L = 1e5;
+    s.rho = 1000.0;
+    s.nu = 1e19 / s.rho;
+    s.v0 = 1e-9;
+    s.c0 = 1000.0;
+    return s;
+}
+
 // Morris et al. (1997) eq. (20)–(21), physics.md §5.7.
 inline double channel_exact(Flow flow, const ChannelSetup& s, double y, double t) {
     constexpr double pi = std::numbers::pi;
