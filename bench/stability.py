@@ -7,7 +7,9 @@ Each case is a base scene plus `--set` overrides. A case PASSES when disph-run e
   * stops for a named numerical reason (exit 3, run.json stop_reason) and its last snapshot is finite —
     a clear, reproducible stop is an acceptable answer at an extreme;
 and FAILS on anything else: NaN/Inf in a snapshot, a crash (any other exit status), a run that does
-not end within its time limit (a hang), or bounds violated by a run that claims success.
+not end within its time limit (a hang), or bounds violated by a run that claims success. The report
+lists every set of bounds with its numbers and where they come from (the `Bounds` below, the same
+objects the checker uses).
 
     /usr/bin/python3 bench/stability.py --disph-run build/disph-run [--cheap] [--only ID ...] [--out DIR]
                                         [--report docs/stability.md]
@@ -41,27 +43,93 @@ GAS = ("../../bench/stability-scenes/gas-wave-2d.json", [])
 JUMP = ("../../bench/stability-scenes/pressure-jump-2d.json", [])
 # The pressure-equilibrium square (SM13) for 0.5 time units.
 SQUARE = ("square-2d.json", ["/stop/time=0.5"])
+# An ideal-gas slab with free surfaces on both sides, released into vacuum (bench/stability-scenes/gas-release-2d.json):
+# its γ and h_factor (square lattice, h = h_factor Δx), which the front bounds use.
+RELEASE = ("../../bench/stability-scenes/gas-release-2d.json", [])
+RELEASE_GAMMA, RELEASE_H_FACTOR = 5.0 / 3.0, 1.3
+# The iron box with its lid removed: the upper wall becomes a free surface, with the 1-bar floor (docs/physics.md).
+TAIT = "/materials/0/eos={\"type\": \"tait\", \"rho0\": 7000, \"c0\": 4000, \"c_V\": 800}"
+LID_OFF = ["/boundaries/y/upper={\"type\": \"free-surface\"}", "/numerics/pressure_floor=1e5", "/physics/isothermal=false"]
+
+
+class Bounds:
+    """What a finished run of a case is checked against: measure -> upper limit, or (lower, upper) with None
+    for no limit; `why` says where the numbers come from. The report prints both."""
+
+    def __init__(self, name, limits, why):
+        self.name, self.limits, self.why = name, limits, why
+
+    def range(self, k):
+        v = self.limits[k]
+        return v if isinstance(v, tuple) else (None, v)
+
+    def violations(self, m):
+        out = []
+        for k in self.limits:
+            lo, hi = self.range(k)
+            if hi is not None and not m[k] <= hi:
+                out.append("%s %.3g > %g" % (MEASURE_NAMES[k], m[k], hi))
+            if lo is not None and not m[k] >= lo:
+                out.append("%s %.3g < %g" % (MEASURE_NAMES[k], m[k], lo))
+        return out
+
+    def text(self):
+        def one(k):
+            lo, hi = self.range(k)
+            parts = ([] if lo is None else ["%.3g" % lo]) + [MEASURE_NAMES[k]] + ([] if hi is None else ["%g" % hi])
+            return " ≤ ".join(parts)
+        return "; ".join(one(k) for k in self.limits)
 
 
 class Case:
-    def __init__(self, cid, axis, value, base, sets, checks, cheap=True, timeout=120, note="", finish=False):
+    def __init__(self, cid, axis, value, base, sets, bounds, cheap=True, timeout=120, finish=False, open_faces=(),
+                 reference=None):
         self.id, self.axis, self.value = cid, axis, value
         self.base, self.sets = base, list(base[1]) + list(sets)
-        self.checks, self.cheap, self.timeout, self.note = checks, cheap, timeout, note
+        self.bounds, self.cheap, self.timeout = bounds, cheap, timeout
         self.finish = finish  # a named stop fails too: the case is stable by construction
+        self.open_faces = open_faces  # (axis, side) of each free surface: particles may leave the domain there
+        self.reference = reference  # extra measures from the snapshots, against an exact solution
 
 
-# Bounds (asserted). A fluid at rest between walls must stay at rest; a fluid between walls must not
-# cross them; a closed periodic box conserves momentum to round-off and energy to the integrator
-# (KDK with the temperature predicted: the error converges at about third order in Δt, measured
-# 1.9e-2, 2.4e-3, 3.3e-4 of E_kin over 10 time units at CFL 0.25, 0.125, 0.0625 on the gas wave).
-AT_REST = {"max_mach": 1e-3, "penetration": 0.0}
-IN_WALLS = {"penetration": 0.0}
-CLOSED = {"momentum": 1e-12, "energy": 1e-3}
-# Conduction between adiabatic walls conserves the energy up to the integrator: 1 % admits what the stable
-# runs show (0.14 % for the temperature wave with Wendland C2, 0.23 % for the temperature step with C4 and C6),
-# not an unstable diffusion step (> 100 %).
-DIFFUSING = {"penetration": 0.0, "energy": 1e-2}
+# Bounds (asserted), each with where its numbers come from.
+AT_REST = Bounds("at rest", {"max_mach": 1e-3, "penetration": 0.0},
+                 "a fluid at rest between walls must stay at rest (round-off gives Mach ≤ 1e-12; 1e-3 flags any "
+                 "spurious flow) and no particle may cross a wall")
+IN_WALLS = Bounds("in walls", {"penetration": 0.0}, "a fluid between walls must not cross them")
+CLOSED_WHY = ("a closed periodic box conserves momentum to round-off and energy up to the integrator (KDK with the "
+              "temperature predicted: the error converges at about third order in Δt, measured 1.9e-2, 2.4e-3, "
+              "3.3e-4 of E_kin over 10 time units at CFL 0.25, 0.125, 0.0625 on the gas wave)")
+CLOSED = Bounds("closed", {"momentum": 1e-12, "energy": 1e-3}, CLOSED_WHY)
+# The uniform square (density ratio 1) has nothing to drive a flow either.
+CLOSED_AT_REST = Bounds("closed, at rest", {"momentum": 1e-12, "energy": 1e-3, "max_mach": 1e-3},
+                        CLOSED_WHY + "; a uniform periodic gas must also stay at rest (Mach as for 'at rest')")
+DIFFUSING = Bounds("diffusing", {"penetration": 0.0, "energy": 1e-2},
+                   "conduction between adiabatic walls conserves the energy up to the integrator: 1 % admits what "
+                   "the stable runs show (0.14 % for the temperature wave with Wendland C2, 0.23 % for the "
+                   "temperature step with C4 and C6), not an unstable diffusion step (> 100 %)")
+# Rows of the square lattice no longer see each other once their spacing exceeds the kernel support 2h, i.e. below
+# ρ0/(2 h_factor) in a planar expansion; the exact rarefaction has reached u = u_front (1 − (ρ/ρ0)^((γ−1)/2)) there.
+DECOUPLED_SPEED = 1.0 - (2.0 * RELEASE_H_FACTOR) ** (-(RELEASE_GAMMA - 1.0) / 2.0)
+INTO_VACUUM = Bounds(
+    "into vacuum", {"momentum": 1e-12, "energy": 1e-2, "front_speed": (DECOUPLED_SPEED, 1.0), "front_position": 1.0},
+    "no walls: the pair forces conserve momentum to round-off. Energy: measured 2e-3 to 7e-3 at 64 rows, first "
+    "order in Δt (disph-smoothed 5.3e-3, 2.2e-3, 8.4e-4 at CFL 0.25, 0.125, 0.0625 with adaptive h, 2.0e-3, 8.6e-4, "
+    "3.3e-4 with fixed h), not the third order of the closed box: something in the step is not smooth at the "
+    "expanding surface; 1e-2 admits that, not a runaway. Front: no gas outruns the exact vacuum front "
+    "u_front = 2 c_s0/(γ − 1) (front speed and front position ≤ 1); the front is carried by vanishing mass "
+    "(ρ ∝ (u_front t − x)^(2/(γ−1)) near it), so SPH cannot reach it: with fixed h its outer rows coast once their "
+    "spacing exceeds the kernel support 2h, below ρ0/(2 h_factor) (adaptive h follows them further), where the exact "
+    "gas moves at %.3f u_front, the lower bound on the fastest particle (docs/physics.md, 'Expansion into vacuum')"
+    % DECOUPLED_SPEED)
+LID_REMOVED = Bounds(
+    "lid removed", {"penetration": 0.0},
+    "the liquid must not cross the bottom wall; it expands through the free surface at the top. Energy is shown, not "
+    "bounded, because it is not conserved here: with the Tait liquid disph-smoothed's |ΔE| grows from 0.9 % of E_kin "
+    "at 0.05 s to 36 % at 0.3 s while particles sit at the floor (no tension: the force sees the floor, the internal "
+    "energy the EOS), disph-raw gains 70 E_kin (its surface denominator max(P_i, p̄_i/2) is not its energy-consistent "
+    "1/P_i, docs/physics.md), and with Kuwayama iron disph-smoothed loses more than E_kin before any particle reaches "
+    "the floor (1 GPa: |ΔE| = 7 E_kin at 0.04 s); not resolved here")
 
 
 def cases():
@@ -98,13 +166,35 @@ def cases():
                             ["/stop/time=1e9", "/stop/steps=%d" % steps, "/numerics/scheme=" + scheme,
                              "/physics/artificial_viscosity/enabled=true"], CLOSED, cheap=cheap, timeout=1800))
     # Density ratio: the pressure-equilibrium square (equal-mass particles, the inner spacing shrinks
-    # by sqrt(ratio) so that both lattices fill their regions exactly).
-    for ratio, spacing, cheap in ((9, 0.03125 / 3, True), (16, 0.03125 / 4, False)):
+    # by sqrt(ratio) so that both lattices fill their regions exactly: ratios that are squares, 1 to 16). At
+    # ratio 1 the two lattices coincide: one uniform gas.
+    for ratio, cheap in ((1, True), (4, True), (9, True), (16, False)):
         for scheme in ("disph-smoothed", "disph-raw", "ssph"):
             out.append(Case("density-ratio-%d-%s" % (ratio, scheme), "density ratio",
                             "%d (square, p = 2.5), %s" % (ratio, scheme), SQUARE,
-                            ["/regions/1/temperature=%.17g" % (3.75 / ratio), "/regions/1/spacing=%.17g" % spacing,
-                             "/numerics/scheme=" + scheme], CLOSED, cheap=cheap, timeout=600))
+                            ["/regions/1/temperature=%.17g" % (3.75 / ratio),
+                             "/regions/1/spacing=%.17g" % (0.03125 / math.sqrt(ratio)), "/numerics/scheme=" + scheme],
+                            CLOSED_AT_REST if ratio == 1 else CLOSED, cheap=cheap, timeout=600))
+    # A free surface expanding into vacuum: the gas slab (adaptive h follows the expansion; the fixed h of the
+    # scene defaults once, for disph-smoothed), and the pressurised iron box with its lid removed. The gas has no EOS
+    # range to leave, so it must finish; SSPH and disph-iterative run it too (the liquid stops them at step 0).
+    for scheme, h in (("disph-smoothed", "adaptive"), ("disph-raw", "adaptive"), ("ssph", "adaptive"),
+                      ("disph-iterative", "adaptive"), ("disph-smoothed", "fixed")):
+        out.append(Case("vacuum-gas-%s-%s-h" % (scheme, h), "free surface into vacuum", "ideal gas, %s, %s h" % (scheme, h),
+                        RELEASE, ["/numerics/scheme=" + scheme, "/numerics/smoothing_length=" + h], INTO_VACUUM,
+                        finish=True, open_faces=((0, "lower"), (0, "upper")), reference=rarefaction_front))
+    for P, T in ((1e9, 2500), (4e10, 3500)):
+        for scheme in ("disph-smoothed", "disph-raw", "ssph", "disph-iterative"):
+            out.append(Case("vacuum-iron-%g-%s" % (P, scheme), "free surface into vacuum",
+                            "iron at %g Pa, %g K, lid removed, %s" % (P, T, scheme), IRON,
+                            LID_OFF + ["/regions/0/pressure=%g" % P, "/regions/0/temperature=%g" % T,
+                                       "/numerics/scheme=" + scheme], LID_REMOVED, open_faces=((1, "upper"),)))
+    # The same box of a Tait liquid (ρ0 = 7000 kg/m³, c0 = 4000 m/s, valid for any ρ > 0: no EOS range to leave).
+    for scheme in ("disph-smoothed", "disph-raw"):
+        out.append(Case("vacuum-tait-1e9-%s" % scheme, "free surface into vacuum",
+                        "Tait liquid at 1e9 Pa, lid removed, %s" % scheme, IRON,
+                        LID_OFF + [TAIT, "/regions/0/pressure=1e9", "/numerics/scheme=" + scheme], LID_REMOVED,
+                        open_faces=((1, "upper"),)))
     # Viscosity from 0 to 1e21 Pa s on a decaying shear flow between no-slip walls, at a mantle-like
     # 1e-9 m/s (3 cm/yr: a faster shear of a 1e21 Pa s fluid heats it by thousands of K/s, which is
     # physics, not instability). Explicit: a budget of 2000 steps (the outcome says how far it got), and
@@ -166,13 +256,15 @@ def snapshot_finite(path):
     return True, ""
 
 
-def inside_domain(path):
-    """Smallest distance of a fluid particle from a face of the domain [m]."""
+def inside_domain(path, open_faces):
+    """Smallest distance of a fluid particle from a face of the domain [m], free surfaces (open_faces) left out."""
     with h5py.File(path, "r") as f:
         d = int(f["Header"].attrs["Dimension"][0])
         lo, hi = f["Header"].attrs["BoxLow"][:d], f["Header"].attrs["BoxHigh"][:d]
         x = f["PartType0/Coordinates"][:, :d]
-    return float(np.min(np.minimum(x - lo, hi - x)))  # negative: a particle is outside the domain
+    gaps = [x[:, k] - lo[k] for k in range(d) if (k, "lower") not in open_faces] + \
+           [hi[k] - x[:, k] for k in range(d) if (k, "upper") not in open_faces]
+    return float(np.min(gaps))  # negative: a particle is outside the domain
 
 
 def run_case(c, exe, outroot):
@@ -213,20 +305,23 @@ def run_case(c, exe, outroot):
         return dict(res, verdict="FAIL" if c.finish else "PASS", outcome="stopped: %s (%s); last snapshot %s finite" % (
             reason, msg[:90], os.path.basename(snaps[-1])))
     diag = read_diagnostics(os.path.join(out, "diagnostics.csv"))
-    m = measures(diag, snaps)
-    failures = ["%s %.3g > %g" % (MEASURE_NAMES[k], m[k], bound) for k, bound in c.checks.items() if not m[k] <= bound]
-    shown = ", ".join("%s %.2g" % (MEASURE_NAMES[k], m[k]) for k in MEASURE_NAMES if math.isfinite(m[k]))
+    m = measures(c, diag, snaps)
+    failures = c.bounds.violations(m)
+    shown = ", ".join("%s %.2g" % (MEASURE_NAMES[k], m[k]) for k in MEASURE_NAMES if k in m and math.isfinite(m[k]))
     outcome = "finished (%s); %s" % (reason, shown)
     return dict(res, verdict="FAIL" if failures else "PASS",
                 outcome=outcome + ("; bound exceeded: " + "; ".join(failures) if failures else ""))
 
 
 MEASURE_NAMES = {"max_mach": "max Mach", "energy": "|ΔE|/E", "energy_per_ekin": "|ΔE|/max E_kin",
-                 "momentum": "|Δp|/(M c_s)", "penetration": "deepest wall penetration [m]"}
+                 "momentum": "|Δp|/(M c_s)", "penetration": "deepest wall penetration [m]",
+                 "front_speed": "max |v_x|/u_front", "front_position": "(x_out − x_s)/(u_front t)",
+                 "front_lag": "lag behind the vacuum front [h0]"}
 
 
-def measures(diag, snaps):
-    """What every finished run is measured by: Mach number, energy and momentum drift, wall penetration."""
+def measures(c, diag, snaps):
+    """What every finished run is measured by: Mach number, energy and momentum drift, wall penetration, and the
+    case's reference measures."""
     e = diag["total"]  # kinetic + thermal + potential
     ekin = float(np.nanmax(diag["kinetic"]))
     de = float(np.nanmax(np.abs(e - e[0])))
@@ -234,10 +329,34 @@ def measures(diag, snaps):
         mass = float(f["PartType0/Masses"][()].sum())
         cs = float(np.median(f["PartType0/SoundSpeed"][()]))
     mom = np.stack([diag[k] for k in ("momentum_x", "momentum_y", "momentum_z")], axis=1)
-    return {"max_mach": float(np.nanmax(diag["max_mach"])), "energy": de / abs(e[0]),
-            "energy_per_ekin": de / ekin if ekin > 0 else math.nan,
-            "momentum": float(np.nanmax(np.abs(mom - mom[0]))) / (mass * cs),
-            "penetration": max(0.0, -min(inside_domain(s) for s in snaps))}
+    m = {"max_mach": float(np.nanmax(diag["max_mach"])), "energy": de / abs(e[0]),
+         "energy_per_ekin": de / ekin if ekin > 0 else math.nan,
+         "momentum": float(np.nanmax(np.abs(mom - mom[0]))) / (mass * cs),
+         "penetration": max(0.0, -min(inside_domain(s, c.open_faces) for s in snaps))}
+    return dict(m, **(c.reference(snaps) if c.reference else {}))
+
+
+def rarefaction_front(snaps):
+    """The expansion front against the exact 1-D rarefaction into vacuum: the vacuum front moves out at
+    u_front = 2 c_s0/(γ − 1) from the initial surface x_s (until the two rarefaction heads meet at the centre,
+    t = x_s/c_s0, which the scene's stop time stays below). Measured over every snapshot after the first: the
+    fastest particle speed over u_front, the outermost particle's distance from x_s over u_front t, and how far
+    it lags the vacuum front in units of the initial h."""
+    with h5py.File(snaps[0], "r") as f:
+        x0 = np.abs(f["PartType0/Coordinates"][:, 0])
+        dx = float(np.sqrt(f["PartType0/Masses"][0] / f["PartType0/Density"][0]))  # 2-D lattice spacing
+        c0 = float(np.median(f["PartType0/SoundSpeed"][()]))
+        h0 = float(np.median(f["PartType0/SmoothingLength"][()]))
+    xs, u_front = float(x0.max()) + 0.5 * dx, 2.0 * c0 / (RELEASE_GAMMA - 1.0)
+    speed, position, lag = 0.0, 0.0, 0.0
+    for s in snaps[1:]:
+        with h5py.File(s, "r") as f:
+            t = float(f["Header"].attrs["Time"][0])
+            x_out = float(np.max(np.abs(f["PartType0/Coordinates"][:, 0])))
+            speed = max(speed, float(np.max(np.abs(f["PartType0/Velocities"][:, 0]))) / u_front)
+        position = max(position, (x_out - xs) / (u_front * t))
+        lag = max(lag, (xs + u_front * t - x_out) / h0)
+    return {"front_speed": speed, "front_position": position, "front_lag": lag}
 
 
 def write_report(rows, path, args):
@@ -248,12 +367,28 @@ def write_report(rows, path, args):
              platform.machine(), os.cpu_count(), time.strftime("%Y-%m-%d")), "",
          "A case passes when the run finishes with finite snapshots and within its bounds, or stops with a "
          "named reason and a finite last snapshot; it fails on NaN/Inf output, a crash, a hang (no end within "
-         "its time limit) or bounds violated by a run that claims success.", "",
-         "| axis | value | verdict | outcome | steps | wall time [s] | spec overrides |", "|---|---|---|---|---|---|---|"]
+         "its time limit) or bounds violated by a run that claims success. A case marked *must finish* fails on a "
+         "named stop too.", "", "## Bounds", "",
+         "Each finished run is checked against the bounds of its case (the checker's own numbers):", ""]
+    used = []
+    for c, _ in rows:
+        if c.bounds not in used:
+            used.append(c.bounds)
+    for b in used:
+        L.append("* **%s**: %s. %s." % (b.name, b.text(), b.why[0].upper() + b.why[1:]))
+    L += ["", "Measures: max Mach over the run; |ΔE|/E the largest change of kinetic + internal + potential energy "
+          "over its start value; |Δp|/(M c_s) the largest change of the momentum over the total mass times the "
+          "median start sound speed; the deepest wall penetration over all snapshots (free surfaces left out); for "
+          "the gas released into vacuum, over the snapshots after the first, the fastest particle's speed and the "
+          "outermost particle's distance from the initial surface over u_front and u_front t, and the outermost "
+          "particle's lag behind the exact vacuum front in initial smoothing lengths h0.", "", "## Matrix", "",
+          "| axis | value | bounds | verdict | outcome | steps | wall time [s] | spec overrides |",
+          "|---|---|---|---|---|---|---|---|"]
     for c, r in rows:
-        L.append("| %s | %s | %s | %s | %s | %.1f | `%s` on `%s` |" % (
-            c.axis, c.value, r["verdict"], r["outcome"].replace("|", "\\|"), r.get("steps", ""), r["wall"],
-            " ".join(c.sets[len(c.base[1]):]), c.base[0]))
+        L.append("| %s | %s | %s%s | %s | %s | %s | %.1f | `%s` on `%s` |" % (
+            c.axis, c.value, c.bounds.name, ", *must finish*" if c.finish else "", r["verdict"],
+            r["outcome"].replace("|", "\\|"), r.get("steps", ""), r["wall"], " ".join(c.sets[len(c.base[1]):]),
+            c.base[0]))
     with open(path, "w") as f:
         f.write("\n".join(L) + "\n")
 
