@@ -221,3 +221,18 @@ TEST_CASE("POST /v1/validate returns the run's estimate: exact particle count, s
     CHECK(e["cost_per_particle_step"].get<double>() > 0.0);
     CHECK(e["model_version"] == disph::cost_model().at("version"));
 }
+
+TEST_CASE("POST /v1/validate applies a preset: its values in the normal form, explicit keys winning, the estimate at its resolution",
+          "[server][handlers]") {
+    test::Fixture f("validate-preset");
+    nlohmann::json spec = test::tiny_spec(7);
+    spec["numerics"] = {{"preset", "draft"}, {"h_factor", 1.3}};
+    const auto v = body_of(f.post_json("/v1/validate", spec));
+    const auto& n = v.at("scenario").at("numerics");
+    CHECK(n["preset"] == "draft");
+    CHECK(n["resolution_factor"] == 2.0);       // presets.hpp: draft
+    CHECK(n["cfl"] == 0.5);
+    CHECK(n["kernel"] == "wendland-c2");
+    CHECK(n["h_factor"] == 1.3);                // given explicitly: wins over the preset's 1.6
+    CHECK(v["estimate"]["particles"]["fluid"] == 25);  // spacing 100 m × 2 in the 1 km box: 5 × 5
+}
