@@ -80,3 +80,24 @@ TEST_CASE("Adiabatic ideal-gas run with the kernel-gradient correction (③): mo
     CHECK(coarse.momentum < 1e-12);
     CHECK(coarse.energy / fine.energy > 2.0);
 }
+
+TEST_CASE("Ideal gas: the integrated thermal energy equals the EOS one to round-off for every scheme",
+          "[verification][conservation]") {
+    // u = c_V T exactly, so m c_V dT/dt is the energy equation's rate −P ΔV ∇·v + m Φ term by term (c_V γ_th T =
+    // P/ρ) and the trapezoid of Diagnostics::thermal_integrated is the T update itself: only round-off remains.
+    for (const auto& [scheme, corrected] : {std::pair{"ssph", false}, {"disph-iterative", false},
+                                            {"disph-smoothed", false}, {"disph-raw", false}, {"disph-smoothed", true}}) {
+        const Scenario sc = moving_square(scheme, 0.25, "fixed", corrected);
+        Simulation<2> sim(sc, build_fluid<2>(sc, make_materials(sc)));
+        double worst = 0.0;
+        while (sim.time() < sc.stop.time) {
+            sim.advance(sim.next_timestep(sc.stop.time, Limiter::stop));
+            const Diagnostics d = sim.diagnostics();
+            worst = std::max(worst, std::abs(d.thermal_integrated - d.thermal) / d.thermal);
+        }
+        std::cout << "thermal_integrated " << scheme << (corrected ? " + gradient correction" : "") << ": max |relative gap| "
+                  << worst << " over " << sim.step() << " steps\n";
+        INFO(scheme << (corrected ? " + gradient correction" : ""));
+        CHECK(worst < 1e-12);  // ~1e-16 per step of summation round-off, a few hundred steps
+    }
+}

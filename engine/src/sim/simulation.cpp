@@ -66,7 +66,10 @@ Simulation<Dim>::Simulation(const Scenario& sc, Particles<Dim> particles, bool r
         eta_[i] = mat.viscosity;
         kappa_[i] = mat.conductivity;
     }
-    if (restart) return;
+    if (restart) {
+        thermal_integrated_ = thermal_energy();  // the integral restarts from the snapshot's EOS energy
+        return;
+    }
     for (std::size_t i = 0; i < p_.n_fluid; ++i) {
         p_.balsara[i] = 1.0;
         eos_at(i);
@@ -76,6 +79,8 @@ Simulation<Dim>::Simulation(const Scenario& sc, Particles<Dim> particles, bool r
     update_neighbors();
     update_walls_from(p_.P);
     evaluate();
+    thermal_rate_known_ = true;
+    thermal_integrated_ = thermal_energy();
 }
 
 template <int Dim>
@@ -421,6 +426,32 @@ void Simulation<Dim>::evaluate() {
     transport();
     scale_inertia();
     temperature_rate();
+    thermal_rate_ = thermal_rate();
+}
+
+// The energy equation the temperature equation is built from (METHOD.md §2): Du/Dt = −(P/ρ)∇·v + Φ + Q/m,
+// with the scheme's own ∇·v, which is what makes Σ m Du/Dt equal minus the work of the pair forces.
+template <int Dim>
+double Simulation<Dim>::thermal_rate() const {
+    const auto n = static_cast<Index>(p_.n_fluid);
+    const bool heats = !sc_.physics.isothermal;
+    double rate = 0.0;
+#pragma omp parallel for reduction(+ : rate) schedule(static)
+    for (Index i = 0; i < n; ++i) {
+        rate -= p_.P[i] * p_.m[i] / p_.rho[i] * p_.divv[i];
+        if (heats) rate += p_.m[i] * av_heating_[i] + transport_heat_[i];
+    }
+    return rate;
+}
+
+template <int Dim>
+double Simulation<Dim>::thermal_energy() const {
+    const auto n = static_cast<Index>(p_.n_fluid);
+    double th = 0.0;
+#pragma omp parallel for reduction(+ : th) schedule(static)
+    for (Index i = 0; i < n; ++i)
+        th += p_.m[i] * materials_[static_cast<std::size_t>(p_.material[i])].eos->internal_energy(p_.rho[i], p_.T[i]);
+    return th;
 }
 
 template <int Dim>
@@ -457,7 +488,11 @@ void Simulation<Dim>::advance(const TimeStep& ts) {
         p_.rho[i] += p_.drhodt[i] * dt;
         p_.v[i] = v_half_[i] + p_.a[i] * (0.5 * dt);
     }
+    const double rate_old = thermal_rate_;
     evaluate();
+    // The trapezoid rule of the T update below (the first step after a restart has only the new rate).
+    thermal_integrated_ += 0.5 * ((thermal_rate_known_ ? rate_old : thermal_rate_) + thermal_rate_) * dt;
+    thermal_rate_known_ = true;
 #pragma omp parallel for schedule(static)
     for (Index i = 0; i < n; ++i) {
         p_.v[i] = v_half_[i] + p_.a[i] * (0.5 * dt);
@@ -494,18 +529,16 @@ Diagnostics Simulation<Dim>::diagnostics() const {
     d.step = step_;
     d.iterations = iterations_;
     const std::size_t n = p_.n_fluid;
-    double ke = 0, th = 0, pe = 0, vmax = 0, mach = 0, psum = 0;
+    double ke = 0, pe = 0, vmax = 0, mach = 0, psum = 0;
     double pmin = std::numeric_limits<double>::infinity(), pmax = -pmin;
     double mx = 0, my = 0, mz = 0;
     const auto nn = static_cast<Index>(n);
     // Reductions make the last bits of these sums depend on the thread count; the state never does.
-#pragma omp parallel for reduction(+ : ke, th, pe, psum, mx, my, mz) reduction(max : vmax, mach, pmax) \
+#pragma omp parallel for reduction(+ : ke, pe, psum, mx, my, mz) reduction(max : vmax, mach, pmax) \
     reduction(min : pmin) schedule(static)
     for (Index i = 0; i < nn; ++i) {
         const double v2 = norm2(p_.v[i]);
         ke += 0.5 * p_.m[i] * v2;
-        const Material& mat = materials_[static_cast<std::size_t>(p_.material[i])];
-        th += p_.m[i] * mat.eos->internal_energy(p_.rho[i], p_.T[i]);
         pe -= p_.m[i] * dot(gravity_, p_.x[i]);
         vmax = std::max(vmax, std::sqrt(v2));
         if (p_.cs[i] > 0.0) mach = std::max(mach, std::sqrt(v2) / p_.cs[i]);
@@ -518,9 +551,10 @@ Diagnostics Simulation<Dim>::diagnostics() const {
     }
     const double mom[3] = {mx, my, mz};
     d.kinetic = ke;
-    d.thermal = th;
+    d.thermal = thermal_energy();
+    d.thermal_integrated = thermal_integrated_;
     d.potential = pe;
-    d.total = ke + th + pe;
+    d.total = ke + d.thermal + pe;
     d.max_v = vmax;
     d.max_mach = mach;
     if (n > 0) {

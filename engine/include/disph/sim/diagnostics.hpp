@@ -19,6 +19,9 @@ struct Diagnostics {
     double thermal = 0.0;      // Σ m u(ρ, T) [J]
     double potential = 0.0;    // -Σ m g·x [J]
     double total = 0.0;        // kinetic + thermal + potential [J]
+    // E_th(start) + ∫ Σ_i (−P_i ΔV_i (∇·v)_i + m_i Φ_i + Q_i) dt: the thermal energy the temperature equation
+    // delivers (pressure work and heating, trapezoid in time like T), whatever u(ρ, T) the EOS has [J].
+    double thermal_integrated = 0.0;
     double max_v = 0.0;        // max |v| [m/s]
     double max_mach = 0.0;     // max |v| / c_s
     double p_min = 0.0, p_max = 0.0, p_mean = 0.0, p_std = 0.0;  // fluid EOS pressure [Pa]

@@ -79,6 +79,8 @@ class Simulation {
     bool conducts() const;
     void temperature_rate();          // METHOD.md §2: adiabatic, AV, conduction and viscous-heating terms
     void check_finite() const;
+    double thermal_energy() const;    // Σ m u(ρ, T) from the EOS [J]
+    double thermal_rate() const;      // Σ (−P ΔV ∇·v + m Φ + Q) of the last evaluation [W]
     double c_V_of(std::size_t i) const;
     bool adaptive_h() const { return sc_.numerics.smoothing_length == NumericsSpec::SmoothingLength::adaptive; }
 
@@ -96,6 +98,9 @@ class Simulation {
     double time_ = 0.0;
     std::uint64_t step_ = 0;
     int iterations_ = 0;
+    double thermal_rate_ = 0.0;        // thermal_rate() at the last evaluation [W]
+    bool thermal_rate_known_ = false;  // false after a restart until the first evaluation
+    double thermal_integrated_ = 0.0;  // Diagnostics::thermal_integrated [J]
     // Scratch, one entry per particle.
     std::vector<double> y_, div_sum_, curl_sum_, p_over_y2_, av_heating_, p_iter_, gradh_;
     std::vector<Vec<Dim>> v_half_;
