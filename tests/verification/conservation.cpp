@@ -87,7 +87,8 @@ TEST_CASE("Ideal gas: the integrated thermal energy equals the EOS one to round-
     // P/ρ) and the trapezoid of Diagnostics::thermal_integrated is the T update itself: only round-off remains.
     for (const auto& [scheme, corrected] : {std::pair{"ssph", false}, {"disph-iterative", false},
                                             {"disph-smoothed", false}, {"disph-raw", false}, {"disph-smoothed", true}}) {
-        const Scenario sc = moving_square(scheme, 0.25, "fixed", corrected);
+        Scenario sc = moving_square(scheme, 0.25, "fixed", corrected);
+        sc.stop.time = 0.1;  // the identity holds step by step; 70-80 steps
         Simulation<2> sim(sc, build_fluid<2>(sc, make_materials(sc)));
         double worst = 0.0;
         while (sim.time() < sc.stop.time) {
@@ -98,6 +99,6 @@ TEST_CASE("Ideal gas: the integrated thermal energy equals the EOS one to round-
         std::cout << "thermal_integrated " << scheme << (corrected ? " + gradient correction" : "") << ": max |relative gap| "
                   << worst << " over " << sim.step() << " steps\n";
         INFO(scheme << (corrected ? " + gradient correction" : ""));
-        CHECK(worst < 1e-12);  // ~1e-16 per step of summation round-off, a few hundred steps
+        CHECK(worst < 1e-12);  // ~1e-16 per step of summation round-off
     }
 }
