@@ -100,11 +100,11 @@ double linear_growth(double a0, double sigma, double t) { return a0 * std::expm1
 
 // Max Mach bound: the instability's own flow is σ a0 ≈ 13 m/s (Mach 3e-3) and the settling of the column a few
 // m/s; measured max Mach 4.2e-3 (2-D, 40 s) and 1.8e-3 (3-D, 10 s). 0.01 is over twice that and below a
-// lattice instability (the square lattice's 186 m/s, docs/rti.md Finding 3).
+// lattice instability (the square lattice reaches 186 m/s, Mach ≈ 0.04, by 200 s; docs/rti.md Finding 3).
 constexpr double quiet_mach = 0.01;
 
-// kinetic + potential + thermal_integrated is exact for the semi-discrete fluid–fluid pairs. It drifts only in
-// the first ~15 s (the start from the RK4 column; the same with the CFL number halved, smaller with a free-slip
+// kinetic + potential + thermal_integrated is exact for the semi-discrete fluid–fluid pairs. It drifts mostly in
+// the first ~17 s (the start from the RK4 column; the same with the CFL number halved, smaller with a free-slip
 // wall): measured 1.3 % of the potential energy released by 40 s in 2-D, 0.76 % by 10 s in 3-D (docs/rti.md,
 // Finding 4). An inconsistent heating term fails the bound: viscous heating with the momentum coefficient 4η
 // instead of 2η gives 18 % and 10 %.
