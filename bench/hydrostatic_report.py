@@ -61,15 +61,19 @@ for r in rows:
 TAIL = """
 ## Findings
 
-1. **At rest, no penetration.** With the free surface, ③ and ④ run ten crossing times at every
-   resolution with no particle coming closer to the wall than 0.497 Δx (it starts at 0.5 Δx) and
-   spurious kinetic energy below 2e-5 M g H (peak velocities ~10 m/s against c_s ≈ 4400 m/s,
-   Mach 2e-3). The kinetic energy comes from the column's first acoustic mode (period ≈ 4H/c_s);
-   the artificial viscosity damps it only slowly (late/peak ≈ 0.25–0.75 after ten crossings).
-2. **A resolution-independent pressure offset: order ≈ 0.** The pressure settles ~5 % (③) or
-   ~3 % (④) above the continuum column at every resolution; the error is almost all bias (the
-   column compresses by ~0.1 % of its height and its pressure rises everywhere). It is the
-   zeroth-order error of the kernel gradient on the lattice at fixed h/Δx (for ③ also the
+1. **At rest, no penetration.** With the free surface, ③ runs ten crossing times at 16, 32 and 64
+   rows and ④ at 16 and 32; ④ at 64 rows stops with `eos-range` at step 4115, shortly before the end
+   (③ needs 4175 steps), when a particle near the surface, held at the 1-bar pressure floor, expands to
+   5607 kg/m³, below the Kuwayama model's 5624 (the `stopped` column; physics.md, "Free surface and
+   p ≤ 0"). In every run that finishes no particle comes closer to the wall than 0.497 Δx (it starts at
+   0.5 Δx) and the spurious kinetic energy peaks at 2.0e-5 M g H or less (peak velocities ~10 m/s
+   against c_s ≈ 4400 m/s, Mach 2e-3). The kinetic energy comes from the column's first acoustic mode
+   (period ≈ 4H/c_s); the artificial viscosity damps it only slowly (late/peak 0.26–0.47 after ten
+   crossings).
+2. **A resolution-independent pressure offset: order ≈ 0.** The pressure settles ~5 % (③, 16 to 64
+   rows) or ~3 % (④, 16 and 32 rows) above the continuum column at every resolution; the error is
+   almost all bias (the column compresses by ~0.1 % of its height and its pressure rises everywhere).
+   It is the zeroth-order error of the kernel gradient on the lattice at fixed h/Δx (for ③ also the
    lattice sum S = Σ ΔV W entering p̄), not a discretisation error that shrinks with Δx. Evidence:
    changing the kernel at 32 rows moves it (③: +5.3 % Wendland C2 h = 1.3Δx, +3.7 % Wendland C4,
    +1.5 % Wendland C2 h = 1.6Δx, −1.1 % cubic spline), changing Δx does not. The physics.md §5.1
@@ -82,9 +86,11 @@ TAIL = """
    the closed tank to 1.3 / 0.84 / 0.82 % (bias 0.08 % at 64 rows); hidden case
    `[hydrostatic-corrected]` of `verification_tests`, not part of this sweep.
 3. **The growth of `max disp/Δx` with resolution** (free surface: absolute settling of a fixed
-   fraction of H), and for ④ at 64 rows beyond that, is the lattice rearranging: the cubic
-   lattice under GPa pressures is linearly unstable at h = 1.3Δx (docs/uniform-pressure.md §4);
-   its e-folding time scales with Δx/c_s, so finer runs of the same duration see more of it.
+   fraction of H, 0.04 → 0.09 → 0.17 Δx for ③ at 16 → 32 → 64 rows) is the lattice rearranging: the
+   cubic lattice under GPa pressures is linearly unstable at h = 1.3Δx (docs/uniform-pressure.md §4);
+   its e-folding time scales with Δx/c_s, so finer runs of the same duration see more of it. The ④ run
+   at 64 rows, shown as "–" because it stopped, had reached 0.50 Δx by then
+   (docs/verification-hydrostatic.csv keeps the values up to the stop), three times ③'s.
 4. **Closed tank (lid at 1 GPa).** The lid fixes the column's height, so the settling offset is
    gone: the bias falls with resolution (③ 1.7 % → 0.4 % → 0.2 %, ④ 1.0 % → 0.2 % → 0.1 %,
    16 → 32 → 64 rows), but the L1 error stalls at ~2.0 % (③) and ~1.1 % (④) from 32 rows on
@@ -97,6 +103,25 @@ TAIL = """
 5. **Free surface with ① or SSPH** stops at step 0, for the reasons in docs/physics.md ("Free
    surface and p ≤ 0"): SSPH's summation density at the surface is below the liquid's 1-bar
    density (5480 kg/m³, outside the Kuwayama range), ①'s fixed point does not converge.
+
+## What the CTests check (tests/verification/hydrostatic_column.cpp)
+
+The default suite runs ③ and ④ with the free surface at 16 and 32 rows and holds each run to:
+
+- **it finishes** (no NaN, no p ≤ 0, no EOS-range stop);
+- **no particle reaches the wall**: y_i > Δx/4 at all times. The first row starts at Δx/2, so this
+  allows half of the gap to close; measured: 0.497 Δx, the lowest particle comes 0.003 Δx closer;
+- **spurious kinetic energy** below 1e-4 M g H, and its mean over the last tenth below its peak
+  (it decays). An oscillation of the whole column with ~1 % of Δx amplitude gives ~1e-5; measured
+  peaks 1.9–2.0e-5 (③) and 6.3–6.5e-6 (④), so the bound is 5 (③) to 15 (④) times the measured value;
+- **pressure error** below 7 %: ③ sits at 5.3–5.5 % at every resolution (the lattice offset of
+  Finding 2), so 7 % catches a drift or an instability on top of the offset but not the offset
+  itself; ④ (3.1–3.3 %) is held to the same bound, twice its measured error.
+
+The physics.md §5.1 target, p error < 1 % for ③ at 32 rows, is a separate case tagged `[!mayfail]`:
+it fails (5.3 %) until the offset of Finding 2 is removed. The 64-row runs are not in the default
+suite (each costs about eight 32-row runs: four times the particles, twice the steps); ④ at 64 rows
+would fail the first check (Finding 1).
 """
 out.append(TAIL)
 open(os.path.join(ROOT, "docs", "verification-hydrostatic.md"), "w").write("\n".join(out) + "\n")
