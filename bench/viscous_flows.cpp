@@ -111,6 +111,27 @@ int main(int argc, char** argv) {
             prev = r.e.rms;
         }
     }
+    md << "\n## What the CTests check (tests/verification/viscous_flows.cpp)\n\n"
+       << "Each of the three cases runs n = 10, 20 and 40 and must have an RMS error below 1e-3 at 40 and an\n"
+       << "order log2(e20/e40) above 1.5. Why: with the normalised Brookshaw sums and the linear least-squares\n"
+       << "wall values (physics.md, \"Normalisation\" and \"Walls\") all three are second order, so 1.5 separates\n"
+       << "that from the first order of a Shepard wall value (measured 0.9–1.0) and from the stalled plain sums;\n"
+       << "1e-3 at 40 lies below every plain-sum error and above the measured errors with the margin in the\n"
+       << "table (the runs are deterministic, so the margin only absorbs compiler and library differences).\n"
+       << "n = 80 is not tested: the channel flows stall there (the sliding rows, physics.md \"Verification\").\n\n"
+       << "| case | error at 40 | plain sums | bound | order 20 → 40 | plain sums | bound |\n"
+       << "|---|---|---|---|---|---|---|\n";
+    const auto error_at = [&](const std::string& c, int n) {
+        for (const auto& r : rows)
+            if (r.the_case == c && r.n == n) return r.e.rms;
+        return std::nan("");
+    };
+    for (const std::string c : {"poiseuille", "couette", "slab-conduction"}) {
+        const std::string plain_c = c + " (plain sums)";
+        md << "| " << c << " | " << fmt(error_at(c, 40)) << " | " << fmt(error_at(plain_c, 40)) << " | 1e-3 | "
+           << fmt(std::log2(error_at(c, 20) / error_at(c, 40)), 2) << " | "
+           << fmt(std::log2(error_at(plain_c, 20) / error_at(plain_c, 40)), 2) << " | 1.5 |\n";
+    }
     md << "\n## η = 1e19 Pa s: explicit against the variable inertia method\n\n"
        << "Couette flow across L = 100 km, top wall at 1e-9 m/s, ρ = 1000 kg/m³, Tait c0 = 1 km/s, n = 20. With the\n"
        << "inertia factor ξ the flow is the physical one with ν/ξ (so times scale by ξ; the error is against the series\n"

@@ -33,7 +33,7 @@ TEST_CASE("Poiseuille flow: transient profiles converge to the series solution",
     // Morris et al. report ~1% at 40+ particles across. Here the viscous sums are normalised by the kernel's
     // discrete second moment and the wall velocity is mirrored from a linear least-squares marker value, so
     // both the interior Laplacian and the no-slip condition are exact for the parabola up to O(Δx²) kernel
-    // errors: second order is expected (measured 2.2–2.3). Tolerance: 0.1% at 40 (measured 0.057%).
+    // errors: second order is expected (measured 2.3, 2.1). Tolerance: 0.1% at 40 (measured 0.060%).
     CHECK(s.e40 < 1e-3);
     CHECK(s.order > 1.5);
 }
@@ -41,7 +41,7 @@ TEST_CASE("Poiseuille flow: transient profiles converge to the series solution",
 TEST_CASE("Couette flow: transient profiles converge to the series solution", "[verification][viscosity]") {
     const Sweep s = sweep("couette (/ v0)", [](int n) { return test::channel_error(Flow::couette, n); });
     // The steady profile is linear, so what is left is the transient's curvature: second order (measured
-    // 2.0, 1.8 from 20 to 40). Tolerance: 0.1% at 40 (measured 0.020%).
+    // 2.0, 1.8 from 20 to 40). Tolerance: 0.1% at 40 (measured 0.021%).
     CHECK(s.e40 < 1e-3);
     CHECK(s.order > 1.5);
 }
@@ -50,9 +50,9 @@ TEST_CASE("Finite slab between isothermal walls: temperature converges to the Fo
           "[verification][conduction]") {
     const Sweep s = sweep("slab (/ (T0 - Tb))", [](int n) { return test::slab_error(n); });
     // The isothermal wall T_w = 2 T_b − T_v with the linear marker value and the normalised Brookshaw sum:
-    // second order (measured 2.2). Without the normalisation the decay rate is 2.6% slow at every
+    // second order (measured 2.1, 2.0). Without the normalisation the decay rate is 2.6% slow at every
     // resolution (N = 0.974), without the linear marker the wall error is first order
-    // (docs/verification-viscous.md). Tolerance: 0.1% at 40 (measured 0.063%).
+    // (docs/verification-viscous.md). Tolerance: 0.1% at 40 (measured 0.079%).
     CHECK(s.e40 < 1e-3);
     CHECK(s.order > 1.5);
 }
