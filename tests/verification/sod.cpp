@@ -44,14 +44,6 @@ std::vector<std::string> resolution(int n) {
             "/regions/1/spacing=" + num(dx)};
 }
 
-// The start of bench/sod.py --smooth-pressure 1: the pressure jump a logistic of width dx, the
-// density left sharp (T = p/(ρ (γ−1) c_V) jumps instead), so the masses stay equal.
-std::vector<std::string> smoothed_pressure_start(double dx) {
-    const std::string p = "0.1+0.9/(1+exp((abs(x)-0.5)/" + num(dx) + "))";
-    return {"/regions/0/pressure=" + p, "/regions/1/pressure=" + p, "/regions/0/temperature=20*(" + p + ")",
-            "/regions/1/temperature=2.5*(" + p + ")"};
-}
-
 struct SodRun {
     test::SodErrors e;
     double dx = 0.0;
@@ -62,11 +54,9 @@ struct SodRun {
 // N = 100 keeps the four runs within the default suite's budget (about 1 s of CPU time each).
 constexpr int test_resolution = 100;
 
-SodRun run_sod(const std::string& scheme, bool smooth_start = false) {
+SodRun run_sod(const std::string& scheme) {
     std::vector<std::string> sets = resolution(test_resolution);
     sets.push_back("/numerics/scheme=" + scheme);
-    if (smooth_start)
-        for (const auto& s : smoothed_pressure_start(1.0 / test_resolution)) sets.push_back(s);
     const nlohmann::json spec = test::load_example("sod-2d.json");
     const Scenario sc = test::scenario_from(spec, sets);
     Simulation<2> sim(sc, build_fluid<2>(sc, make_materials(sc)));
@@ -74,7 +64,7 @@ SodRun run_sod(const std::string& scheme, bool smooth_start = false) {
     const double dx = sc.regions[1].spacing;
     // Bins 2 dx wide hold one light-gas column; the blip is sought within 10 dx of the exact contact.
     SodRun r{test::sod_errors(folded(sim.particles(), sc.numerics.scheme), sod_exact, 0.5, sim.time(), 2 * dx, 10 * dx), dx};
-    std::cout << "sod-2d N = " << test_resolution << " " << scheme << (smooth_start ? " (smoothed pressure start)" : "") << ", " << sim.step()
+    std::cout << "sod-2d N = " << test_resolution << " " << scheme << ", " << sim.step()
               << " steps: L1 rho " << r.e.l1_rho << ", u " << r.e.l1_u << ", p " << r.e.l1_p << "; shock "
               << (r.e.shock - r.e.shock_exact) / dx << " dx, contact " << (r.e.contact - r.e.contact_exact) / dx
               << " dx off; contact pressure blip " << r.e.blip << "\n";
@@ -83,9 +73,10 @@ SodRun run_sod(const std::string& scheme, bool smooth_start = false) {
 
 // Tolerances: the measured N = 100 L1 errors of bench/sod.py (docs/verification-sod.md) plus 25 %; the
 // runs are deterministic, so the margin only absorbs compiler and library differences. The same
-// page shows these errors falling with resolution (orders 0.5–1 from N = 100 to 400). Positions: within
-// 2 dx (measured ≤ 0.9 dx), except the shock of ③ (a start-up offset of ≈ 4 dx at every N, measured
-// 3.7 dx here) and of ④ (1.9 dx).
+// page shows these errors falling with resolution (orders 0.3–0.8 from N = 100 to 400). Positions: within
+// 2 dx, the width of the bins they are read from (measured ≤ 0.9 dx), except the shock of ④, which runs
+// ahead by a start-up offset (measured 4.4 dx here, 5.0 and 5.2 dx at N = 200, 400) and is held to the
+// measured value plus 25 % like the L1 errors.
 struct Bounds {
     double l1_rho, l1_u, l1_p;
     double shock_dx, contact_dx;  // |measured - exact| / dx
@@ -125,6 +116,11 @@ TEST_CASE("Sod 2-D, sharp interface: the new method with smoothed pressure (③)
     check(run_sod("disph-smoothed"), {0.0185, 0.0449, 0.0194, 2, 2});
 }
 
-TEST_CASE("Sod 2-D, pressure jump smoothed over dx: the new method with raw pressure (④)", "[verification][sod]") {
-    check(run_sod("disph-raw", true), {0.0386, 0.058, 0.0286, 3, 2});
+TEST_CASE("Sod 2-D, sharp interface: the new method with raw pressure (④)", "[verification][sod]") {
+    // It starts from the sharp jump because its continuity divides by max(P_i, p̄_i/2) (docs/physics.md);
+    // with 1/P_i it stopped after 8 steps with a negative density. Its errors are 2 (velocity) to 4.3
+    // (pressure) times SSPH's: the light-gas column next to the interface still loses its pressure
+    // (P = 0.013 at t = 0.2 here, against p* = 0.30 around it), a hole in the pressure at the contact (the
+    // blip, 96 %, is not bounded here) that ends the run before t = 0.2 at N = 800 (docs/verification-sod.md).
+    check(run_sod("disph-raw"), {0.0573, 0.0847, 0.0699, 5.5, 2});
 }
