@@ -26,8 +26,12 @@ void take(const nlohmann::json& j, const char* key, T& into) {
 const nlohmann::json& config_schema() { return compiled_config_schema().document(); }
 
 void apply_config(Config& c, const nlohmann::json& j) {
-    if (const auto violation = compiled_config_schema().first_violation(j))
-        throw std::runtime_error((violation->pointer.empty() ? "/" : violation->pointer) + ": " + violation->message);
+    if (const auto violations = compiled_config_schema().violations(j); !violations.empty()) {
+        const auto& first = violations.front();
+        std::string text = (first.pointer.empty() ? "/" : first.pointer) + ": " + first.message;
+        if (violations.size() > 1) text += " (and " + std::to_string(violations.size() - 1) + " more)";
+        throw std::runtime_error(text);
+    }
     take(j, "listen", c.listen);
     if (j.contains("data")) c.data = j.at("data").get<std::string>();
     take(j, "workers", c.workers);

@@ -109,7 +109,11 @@ std::variant<CheckedSpec, Problem> check_submission(const Request& req, const Li
         out.n_fluid = n_fluid;
         out.n_wall = n_wall;
     } catch (const SpecError& e) {
-        return spec_problem(prefix + e.pointer(), std::string(e.what()).substr(e.pointer().size() + 2));
+        std::vector<SpecError::Entry> entries;  // pointers into the request body
+        for (const auto& entry : e.entries()) entries.push_back({prefix + entry.pointer, entry.message});
+        Problem p = problem(422, "invalid-scenario", "Scenario failed validation", SpecError(entries).what());
+        for (const auto& entry : entries) p.errors.push_back({entry.pointer, entry.message});
+        return p;
     } catch (const std::exception& e) {
         return spec_problem(prefix, e.what());
     }

@@ -1,4 +1,4 @@
-// valijson behind JsonSchema: the first error turned into a pointer and a readable message.
+// valijson behind JsonSchema: its leaf errors turned into pointers and readable messages.
 #include "disph/scenario/json_schema.hpp"
 
 // GCC 12 reports a false -Wrestrict inside std::string when it inlines valijson's string building (GCC bug 105329).
@@ -115,35 +115,59 @@ nlohmann::json enum_at(const JsonSchema& schema, const nlohmann::json& schema_no
 
 }  // namespace
 
-std::optional<JsonSchema::Violation> JsonSchema::first_violation(const nlohmann::json& instance) const {
+namespace {
+
+// valijson reports a failed property, array item or sub-schema once more at each enclosing level; the leaf
+// error below it is the one a user can act on.
+bool is_wrapper(const std::string& description) {
+    static constexpr std::string_view wrappers[] = {
+        "Failed to validate against schema associated with",  // a property or a patternProperties key
+        "Failed to validate item #",                           // an array item
+        "Failed to validate against child schema",             // allOf
+        "Failed to validate against a conditional schema",     // if-then-else
+        "Failed to validate against additional properties schema",
+        "Failed to validate against dependent schema",
+    };
+    for (const auto w : wrappers)
+        if (starts_with(description, w)) return true;
+    return false;
+}
+
+}  // namespace
+
+std::vector<JsonSchema::Violation> JsonSchema::violations(const nlohmann::json& instance) const {
     valijson::Validator validator;
     valijson::ValidationResults results;
     valijson::adapters::NlohmannJsonAdapter target(instance);
-    if (validator.validate(compiled_->schema, target, &results)) return std::nullopt;
+    std::vector<Violation> found;
+    if (validator.validate(compiled_->schema, target, &results)) return found;
 
     valijson::ValidationResults::Error error;
-    results.popError(error);
-    const std::vector<std::string> tokens = context_tokens(error.context);
-    Violation v{pointer_of(tokens), error.description};
-    if (starts_with(v.message, "Object contains a property that could not be validated")) {
-        const std::string key = quoted_key(v.message);
-        v.pointer += "/" + escape_token(key);
-        v.message = "unknown key '" + key + "'";
-    } else if (starts_with(v.message, "Missing required property")) {
-        const std::string key = quoted_key(v.message);
-        v.pointer += "/" + escape_token(key);
-        v.message = "missing required key '" + key + "'";
-    } else {
-        v.message = tidy_numbers(v.message);
-        if (starts_with(v.message, "Failed to match against any enum values"))
-            if (const auto allowed = enum_at(*this, schema_, tokens, 0); allowed.is_array()) {
-                v.message = "must be one of";
-                for (std::size_t i = 0; i < allowed.size(); ++i) v.message += (i ? ", " : " ") + allowed[i].dump();
-            }
-        if (const nlohmann::json::json_pointer where(v.pointer); instance.contains(where))
-            v.message += " (value: " + shown(instance.at(where)) + ")";
+    while (results.popError(error)) {
+        if (is_wrapper(error.description)) continue;
+        const std::vector<std::string> tokens = context_tokens(error.context);
+        Violation v{pointer_of(tokens), error.description};
+        if (starts_with(v.message, "Object contains a property that could not be validated")) {
+            const std::string key = quoted_key(v.message);
+            v.pointer += "/" + escape_token(key);
+            v.message = "unknown key '" + key + "'";
+        } else if (starts_with(v.message, "Missing required property")) {
+            const std::string key = quoted_key(v.message);
+            v.pointer += "/" + escape_token(key);
+            v.message = "missing required key '" + key + "'";
+        } else {
+            v.message = tidy_numbers(v.message);
+            if (starts_with(v.message, "Failed to match against any enum values"))
+                if (const auto allowed = enum_at(*this, schema_, tokens, 0); allowed.is_array()) {
+                    v.message = "must be one of";
+                    for (std::size_t i = 0; i < allowed.size(); ++i) v.message += (i ? ", " : " ") + allowed[i].dump();
+                }
+            if (const nlohmann::json::json_pointer where(v.pointer); instance.contains(where))
+                v.message += " (value: " + shown(instance.at(where)) + ")";
+        }
+        found.push_back(std::move(v));
     }
-    return v;
+    return found;
 }
 
 }  // namespace disph

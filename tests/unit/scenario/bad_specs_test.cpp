@@ -121,6 +121,26 @@ TEST_CASE("Bad specs: each is rejected with the JSON pointer of the offending va
     }
 }
 
+TEST_CASE("Bad specs: every schema violation is reported at once, the first in full on one line", "[scenario][errors]") {
+    json spec = test::minimal_spec();
+    spec["numerics"] = {{"cfl", 1.5}, {"colour", "red"}};
+    spec["regions"][0]["spacing"] = "fine";
+    try {
+        parse_scenario(spec);
+        FAIL("accepted");
+    } catch (const SpecError& err) {
+        std::vector<std::string> pointers;
+        for (const auto& e : err.entries()) pointers.push_back(e.pointer);
+        CHECK(pointers == std::vector<std::string>{"/numerics/cfl", "/numerics/colour", "/regions/0/spacing"});
+        CHECK(err.pointer() == "/numerics/cfl");
+        CHECK(err.entries()[1].message == "unknown key 'colour'");
+        const std::string text = err.what();
+        CHECK(text.find('\n') == std::string::npos);
+        CHECK(text.rfind("/numerics/cfl: ", 0) == 0);
+        CHECK_THAT(text, Catch::Contains("(value: 1.5)") && Catch::EndsWith("(and 2 more: /numerics/colour, /regions/0/spacing)"));
+    }
+}
+
 TEST_CASE("Bad specs: a 3-D spec without a z boundary names /boundaries/z", "[scenario][errors]") {
     json spec = test::load_example("uniform-pressure-3d.json");
     spec["boundaries"].erase("z");

@@ -42,6 +42,14 @@ TEST_CASE("Bad submissions: 415, 400, 422 with the pointer, limits named", "[ser
     REQUIRE(p["instance"] == "/v1/jobs");
     r = f.post_json("/v1/jobs", {{"scenario", spec}, {"name", "x"}});
     REQUIRE(body_of(r)["errors"][0]["pointer"] == "/scenario/numerics/cfl");
+    spec["stop"]["wait"] = 1;  // a second violation: both are listed, each with its pointer into the body
+    p = body_of(f.post_json("/v1/jobs", {{"scenario", spec}}));
+    REQUIRE(p["errors"].size() == 2);
+    CHECK(p["errors"][0]["pointer"] == "/scenario/numerics/cfl");
+    CHECK(p["errors"][1]["pointer"] == "/scenario/stop/wait");
+    CHECK(p["errors"][1]["detail"] == "unknown key 'wait'");
+    CHECK_THAT(p["detail"].get<std::string>(), Catch::StartsWith("/scenario/numerics/cfl: ") &&
+                                                   Catch::EndsWith("(and 1 more: /scenario/stop/wait)"));
     r = f.post_json("/v1/jobs", {{"scenario", test::tiny_spec()}, {"priority", 1}});
     REQUIRE(body_of(r)["errors"][0]["pointer"] == "/priority");
     spec = test::tiny_spec(5000);

@@ -1,12 +1,12 @@
-// A draft-07 JSON Schema, compiled once, that reports the first violation of a document as an RFC 6901
+// A draft-07 JSON Schema, compiled once, that reports the violations of a document, each as an RFC 6901
 // pointer and a sentence a user can act on. Used for scenario specs and for the server's configuration.
 #pragma once
 
 #include <nlohmann/json.hpp>
 
 #include <memory>
-#include <optional>
 #include <string>
+#include <vector>
 
 namespace disph {
 
@@ -23,7 +23,9 @@ public:
     JsonSchema& operator=(const JsonSchema&) = delete;
 
     const nlohmann::json& document() const { return schema_; }
-    std::optional<Violation> first_violation(const nlohmann::json& instance) const;
+    // Every violation at a leaf of the document (none: valid), in document order; the wrappers valijson adds
+    // for each enclosing object, array and if-then branch ("failed to validate against ...") are left out.
+    std::vector<Violation> violations(const nlohmann::json& instance) const;
     // `node` itself, or the definition its "$ref": "#/..." names.
     const nlohmann::json& resolve(const nlohmann::json& node) const;
 

@@ -15,15 +15,22 @@
 
 namespace disph {
 
-// A spec error names the JSON pointer of the offending value.
+// A spec error names the JSON pointer of the offending value. Schema validation reports every violation at
+// once: what() is the first on one line with the pointers of the others, entries() holds them all.
 class SpecError : public std::runtime_error {
   public:
-    SpecError(std::string pointer, const std::string& message)
-        : std::runtime_error(pointer + ": " + message), pointer_(std::move(pointer)) {}
-    const std::string& pointer() const { return pointer_; }
+    struct Entry {
+        std::string pointer;
+        std::string message;
+    };
+    SpecError(std::string pointer, const std::string& message) : SpecError(std::vector<Entry>{{std::move(pointer), message}}) {}
+    explicit SpecError(std::vector<Entry> entries);  // at least one
+    const std::string& pointer() const { return entries_.front().pointer; }    // of the first
+    const std::string& message() const { return entries_.front().message; }    // of the first, without its pointer
+    const std::vector<Entry>& entries() const { return entries_; }
 
   private:
-    std::string pointer_;
+    std::vector<Entry> entries_;
 };
 
 enum class Scheme { ssph, disph_iterative, disph_smoothed, disph_raw };
