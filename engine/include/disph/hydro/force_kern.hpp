@@ -3,6 +3,7 @@
 
 #include "disph/core/box.hpp"
 #include "disph/hydro/gradient_correction_kern.hpp"
+#include "disph/hydro/pair_support.hpp"
 #include "disph/hydro/pair_view.hpp"
 
 #include <algorithm>
@@ -42,11 +43,10 @@ ForceSums<Dim> force_sums(Index i, std::span<const Index> js, const PairView<Dim
     const MinimumImage<Dim> image = box.minimum_image();
     for (const Index j : js) {
         const double hj = f.h[j];
-        const Vec<Dim> xij = image.separation(f.x[i], f.x[j]);
-        const double r2 = norm2(xij);
-        const double H = Kernel::support_factor * std::max(hi, hj);
-        if (r2 >= H * H) continue;
-        const double r = std::sqrt(r2);
+        const auto pair = in_pair_support<Kernel>(image, f.x[i], f.x[j], hi, hj);
+        if (!pair) continue;
+        const Vec<Dim>& xij = pair->x;
+        const double r = pair->r;
         const auto sj = hj == hi ? si : Kernel::scale(hj);
         const double gi = Kernel::dWdr_over_r(r * si.inv_H, si);  // ∇_iW_ij(h_i) = x_ij gi
         const double gj = hj == hi ? gi : Kernel::dWdr_over_r(r * sj.inv_H, sj);

@@ -5,6 +5,7 @@
 
 #include "disph/core/box.hpp"
 #include "disph/core/particles.hpp"
+#include "disph/hydro/pair_support.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -63,10 +64,9 @@ double laplacian_moment(Index i, std::span<const Index> js, const Vec<Dim>* x, c
     const MinimumImage<Dim> image = box.minimum_image();
     double sum = 0.0;
     for (const Index j : js) {
-        const double r2 = norm2(image.separation(x[i], x[j]));
-        const double H = Kernel::support_factor * std::max(hi, h[j]);
-        if (r2 >= H * H || r2 == 0.0) continue;
-        sum -= m[j] / rho[j] * pair_F<Kernel>(std::sqrt(r2), hi, h[j], si) * r2;
+        const auto pair = in_pair_support<Kernel, true>(image, x[i], x[j], hi, h[j]);
+        if (!pair) continue;
+        sum -= m[j] / rho[j] * pair_F<Kernel>(pair->r, hi, h[j], si) * pair->r2;
     }
     return sum / Dim;
 }
@@ -100,11 +100,10 @@ TransportSums<Dim> transport_sums(Index i, std::span<const Index> js, const Tran
     const MinimumImage<Dim> image = box.minimum_image();
     for (const Index j : js) {
         const double hj = f.h[j];
-        const Vec<Dim> xij = image.separation(f.x[i], f.x[j]);
-        const double r2 = norm2(xij);
-        const double H = Kernel::support_factor * std::max(hi, hj);
-        if (r2 >= H * H || r2 == 0.0) continue;
-        const double r = std::sqrt(r2);
+        const auto pair = in_pair_support<Kernel, true>(image, f.x[i], f.x[j], hi, hj);
+        if (!pair) continue;
+        const Vec<Dim>& xij = pair->x;
+        const double r = pair->r;
         const bool wall = static_cast<std::size_t>(j) >= f.n_fluid;
         const double N = 0.5 * (f.moment[i] + (wall ? f.moment[i] : f.moment[j]));
         const double c = dVi * (f.m[j] / f.rho[j]) * pair_F<Kernel>(r, hi, hj, si) / N;  // ΔV_i ΔV_j F_ij / N_ij
