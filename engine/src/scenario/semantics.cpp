@@ -223,6 +223,13 @@ void check_run_length(const Scenario& s) {
     for (std::size_t i = 1; i < s.output.times.size(); ++i)
         if (s.output.times[i] < s.output.times[i - 1])
             throw SpecError(at("/output/times", i), "output times must be in ascending order");
+    // Each output time is a snapshot file; a long /stop/time (say, a stand-in while /stop/steps ends the run)
+    // with a short interval would otherwise ask for billions of them.
+    constexpr double max_snapshots = 100000;
+    if (s.output.interval > 0.0 && s.stop.time / s.output.interval > max_snapshots)
+        throw SpecError("/output/interval", "gives " + number(std::floor(s.stop.time / s.output.interval)) +
+                                                " snapshots up to /stop/time = " + number(s.stop.time) + " s; at most " +
+                                                number(max_snapshots) + " (raise the interval, or set it to 0)");
 }
 
 }  // namespace

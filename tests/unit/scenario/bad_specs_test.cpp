@@ -101,6 +101,10 @@ const std::vector<BadSpec> bad_specs = {
      }, "/regions/1/temperature"},
     {"free surface with DISPH and no pressure floor", [](json& j) { j["boundaries"]["y"]["upper"] = {{"type", "free-surface"}}; }, "/numerics/pressure_floor"},
     {"output times out of order", [](json& j) { j["output"] = {{"times", {0.5, 0.2}}}; }, "/output/times/1"},
+    {"billions of snapshots: a long stop time with a short interval", [](json& j) {
+         j["stop"] = {{"time", 1e9}, {"steps", 100}};
+         j["output"] = {{"interval", 0.05}};
+     }, "/output/interval"},
 };
 
 }  // namespace
