@@ -46,7 +46,9 @@ SQUARE = ("square-2d.json", ["/stop/time=0.5"])
 # An ideal-gas slab with free surfaces on both sides, released into vacuum (bench/stability-scenes/gas-release-2d.json):
 # its γ and h_factor (square lattice, h = h_factor Δx), which the front bounds use.
 RELEASE = ("../../bench/stability-scenes/gas-release-2d.json", [])
-RELEASE_GAMMA, RELEASE_H_FACTOR = 5.0 / 3.0, 1.3
+with open(os.path.join(EXAMPLES, RELEASE[0])) as _f:
+    _release = json.load(_f)
+RELEASE_GAMMA, RELEASE_H_FACTOR = _release["materials"][0]["eos"]["gamma"], _release["numerics"]["h_factor"]
 # The iron box with its lid removed: the upper wall becomes a free surface, with the 1-bar floor (docs/physics.md).
 TAIT = "/materials/0/eos={\"type\": \"tait\", \"rho0\": 7000, \"c0\": 4000, \"c_V\": 800}"
 LID_OFF = ["/boundaries/y/upper={\"type\": \"free-surface\"}", "/numerics/pressure_floor=1e5", "/physics/isothermal=false"]

@@ -3,6 +3,7 @@
 #include "disph/server/config_schema_text.hpp"
 
 #include "disph/scenario/json_schema.hpp"
+#include "disph/scenario/scenario.hpp"
 
 #include <fstream>
 #include <stdexcept>
@@ -27,10 +28,9 @@ const nlohmann::json& config_schema() { return compiled_config_schema().document
 
 void apply_config(Config& c, const nlohmann::json& j) {
     if (const auto violations = compiled_config_schema().violations(j); !violations.empty()) {
-        const auto& first = violations.front();
-        std::string text = (first.pointer.empty() ? "/" : first.pointer) + ": " + first.message;
-        if (violations.size() > 1) text += " (and " + std::to_string(violations.size() - 1) + " more)";
-        throw std::runtime_error(text);
+        std::vector<SpecError::Entry> entries;
+        for (const auto& v : violations) entries.push_back({v.pointer.empty() ? "/" : v.pointer, v.message});
+        throw std::runtime_error(one_line_summary(entries));
     }
     take(j, "listen", c.listen);
     if (j.contains("data")) c.data = j.at("data").get<std::string>();

@@ -111,7 +111,7 @@ std::variant<CheckedSpec, Problem> check_submission(const Request& req, const Li
     } catch (const SpecError& e) {
         std::vector<SpecError::Entry> entries;  // pointers into the request body
         for (const auto& entry : e.entries()) entries.push_back({prefix + entry.pointer, entry.message});
-        Problem p = problem(422, "invalid-scenario", "Scenario failed validation", SpecError(entries).what());
+        Problem p = problem(422, "invalid-scenario", "Scenario failed validation", one_line_summary(entries));
         for (const auto& entry : entries) p.errors.push_back({entry.pointer, entry.message});
         return p;
     } catch (const std::exception& e) {

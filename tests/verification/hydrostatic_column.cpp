@@ -29,7 +29,8 @@ test::ColumnRecord run(const test::ColumnCase& c) {
 // - the run reaches the end (no NaN, no p <= 0, no EOS range error);
 // - no particle reaches the wall: y_i > Δx/4 (the first row starts at Δx/2);
 // - spurious kinetic energy stays below 1e-4 M g H (an oscillation of the whole column with ~1 % of
-//   Δx amplitude gives ~1e-5) and decays: its mean over the last tenth is below its peak;
+//   Δx amplitude gives ~1e-5) and decays: its mean over the last tenth is below 0.75 of its peak (measured
+//   0.26–0.47 after ten crossing times; a growing mode puts it near 1);
 // - the pressure error stays below 7 %: the discrete equilibrium of a cubic lattice with Wendland C2 at
 //   h = 1.3Δx sits ~5 % above the continuum column at every resolution (docs/verification-hydrostatic.md),
 //   so 7 % catches any drift or instability on top of that offset but not the offset itself.
@@ -37,7 +38,7 @@ void check_at_rest(const test::ColumnRecord& r) {
     CHECK(r.failure.empty());
     CHECK(r.min_height > 0.25);
     CHECK(r.ke_peak < 1e-4);
-    CHECK(r.ke_late < r.ke_peak);
+    CHECK(r.ke_late < 0.75 * r.ke_peak);
     CHECK(r.p_error < 0.07);
 }
 

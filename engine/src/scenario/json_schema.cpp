@@ -142,8 +142,9 @@ std::vector<JsonSchema::Violation> JsonSchema::violations(const nlohmann::json& 
     std::vector<Violation> found;
     if (validator.validate(compiled_->schema, target, &results)) return found;
 
-    valijson::ValidationResults::Error error;
+    valijson::ValidationResults::Error error, outermost;
     while (results.popError(error)) {
+        outermost = error;
         if (is_wrapper(error.description)) continue;
         const std::vector<std::string> tokens = context_tokens(error.context);
         Violation v{pointer_of(tokens), error.description};
@@ -167,6 +168,8 @@ std::vector<JsonSchema::Violation> JsonSchema::violations(const nlohmann::json& 
         }
         found.push_back(std::move(v));
     }
+    if (found.empty())  // only wrappers (not seen with these schemas): the outermost says at least where
+        found.push_back({pointer_of(context_tokens(outermost.context)), outermost.description});
     return found;
 }
 

@@ -1,11 +1,12 @@
-// SpecError's one-line text: the first violation in full, then the pointers of the others.
+// The one-line text of a spec error: the first violation in full, then the pointers of the others.
 #include "disph/scenario/scenario.hpp"
+
+#include <stdexcept>
 
 namespace disph {
 
-namespace {
-
-std::string one_line(const std::vector<SpecError::Entry>& entries) {
+std::string one_line_summary(const std::vector<SpecError::Entry>& entries) {
+    if (entries.empty()) throw std::logic_error("a spec error needs at least one entry");
     const auto& first = entries.front();
     std::string text = first.pointer.empty() ? first.message : first.pointer + ": " + first.message;
     if (entries.size() == 1) return text;
@@ -14,8 +15,7 @@ std::string one_line(const std::vector<SpecError::Entry>& entries) {
     return text + ")";
 }
 
-}  // namespace
-
-SpecError::SpecError(std::vector<Entry> entries) : std::runtime_error(one_line(entries)), entries_(std::move(entries)) {}
+SpecError::SpecError(std::vector<Entry> entries)
+    : std::runtime_error(one_line_summary(entries)), entries_(std::move(entries)) {}
 
 }  // namespace disph

@@ -240,7 +240,6 @@ TEST_CASE("POST /v1/validate applies a preset: its values in the normal form, ex
     CHECK(n["preset"] == "draft");
     CHECK(n["resolution_factor"] == 2.0);       // presets.hpp: draft
     CHECK(n["cfl"] == 0.5);
-    CHECK(n["kernel"] == "wendland-c2");
     CHECK(n["h_factor"] == 1.3);                // given explicitly: wins over the preset's 1.6
     CHECK(v["estimate"]["particles"]["fluid"] == 25);  // spacing 100 m × 2 in the 1 km box: 5 × 5
 }

@@ -68,9 +68,19 @@ TEST_CASE("Time step: the variable inertia factor stretches the viscous limit by
     const TimeStep plain = stable_timestep(p, 0.25, 0.25, DiffusionLimits{.eta = eta.data()});
     CHECK(plain.limiter == Limiter::viscous);
     const TimeStep vim = stable_timestep(p, 0.25, 0.25, DiffusionLimits{.eta = eta.data(), .inertia = xi});
-    CHECK(vim.dt == Approx(xi * plain.dt).epsilon(1e-14));  // 0.125 ρ h² ξ / η = 6.25e-3 s, below √ξ × CFL = 3.1e5 s
+    CHECK(vim.dt == Approx(xi * plain.dt).epsilon(1e-14));  // 0.125 ρ h² ξ / η = 6.25e3 s, below √ξ × CFL = 3.1e5 s
     CHECK(vim.limiter == Limiter::viscous);
     const TimeStep vim_cfl = stable_timestep(p, 0.25, 0.25, DiffusionLimits{.eta = eta.data(), .inertia = 1e24});
     CHECK(vim_cfl.limiter == Limiter::cfl);  // ξ = 1e24: viscous 6.25e11 s, CFL 3.125e-3 s × 1e12 = 3.1e9 s
     CHECK(vim_cfl.dt == Approx(0.25 * std::sqrt(1e24) * 100.0 / 8000.0).epsilon(1e-14));
+
+    p.a[0] = {0.0, 10.0};  // force limit 0.25 sqrt(100 / 10) = 0.79 s, whatever ξ
+    const TimeStep vim_force = stable_timestep(p, 0.25, 0.25, DiffusionLimits{.eta = eta.data(), .inertia = 1e24});
+    CHECK(vim_force.limiter == Limiter::force);
+    CHECK(vim_force.dt == Approx(0.25 * std::sqrt(100.0 / 10.0)).epsilon(1e-14));
+    p.a[0] = {0.0, 0.0};
+    const std::vector<double> k = {1e13, 1e13, 1e13};  // conduction 0.125 ρ c_V h² / k = 6.25e-4 s, whatever ξ
+    const TimeStep vim_cond = stable_timestep(p, 0.25, 0.25, DiffusionLimits{.k = k.data(), .inertia = 1e24});
+    CHECK(vim_cond.limiter == Limiter::conduction);
+    CHECK(vim_cond.dt == Approx(0.125 * 5000.0 * 1000.0 * 1e4 / 1e13).epsilon(1e-14));
 }

@@ -23,7 +23,8 @@ public:
     JsonSchema& operator=(const JsonSchema&) = delete;
 
     const nlohmann::json& document() const { return schema_; }
-    // Every violation at a leaf of the document (none: valid), in document order; the wrappers valijson adds
+    // Every violation at a leaf of the document (none: valid), object by object with the keys of each in the
+    // schema's (alphabetical) order and unknown keys last; the wrappers valijson adds
     // for each enclosing object, array and if-then branch ("failed to validate against ...") are left out.
     std::vector<Violation> violations(const nlohmann::json& instance) const;
     // `node` itself, or the definition its "$ref": "#/..." names.

@@ -24,14 +24,17 @@ class SpecError : public std::runtime_error {
         std::string message;
     };
     SpecError(std::string pointer, const std::string& message) : SpecError(std::vector<Entry>{{std::move(pointer), message}}) {}
-    explicit SpecError(std::vector<Entry> entries);  // at least one
-    const std::string& pointer() const { return entries_.front().pointer; }    // of the first
-    const std::string& message() const { return entries_.front().message; }    // of the first, without its pointer
+    explicit SpecError(std::vector<Entry> entries);  // at least one (std::logic_error otherwise)
+    const std::string& pointer() const { return entries_.front().pointer; }  // of the first
     const std::vector<Entry>& entries() const { return entries_; }
 
   private:
     std::vector<Entry> entries_;
 };
+
+// "pointer: message" of the first entry, then "(and N more: pointer, ...)": SpecError::what(), and the detail
+// of the service's problem and of a bad server configuration.
+std::string one_line_summary(const std::vector<SpecError::Entry>& entries);
 
 enum class Scheme { ssph, disph_iterative, disph_smoothed, disph_raw };
 

@@ -20,7 +20,8 @@ struct Diagnostics {
     double potential = 0.0;    // -Σ m g·x [J]
     double total = 0.0;        // kinetic + thermal + potential [J]
     // E_th(start) + ∫ Σ_i (−P_i ΔV_i (∇·v)_i + m_i Φ_i + Q_i) dt: the thermal energy the temperature equation
-    // delivers (pressure work and heating, trapezoid in time like T), whatever u(ρ, T) the EOS has [J].
+    // delivers (pressure work and heating, trapezoid in time like T), whatever u(ρ, T) the EOS has [J]. In an
+    // isothermal run T is held and the heating leaves with the bath: only the pressure work is counted.
     double thermal_integrated = 0.0;
     double max_v = 0.0;        // max |v| [m/s]
     double max_mach = 0.0;     // max |v| / c_s
