@@ -111,8 +111,8 @@ The default suite runs ③ and ④ with the free surface at 16 and 32 rows and h
 - **it finishes** (no NaN, no p ≤ 0, no EOS-range stop);
 - **no particle reaches the wall**: y_i > Δx/4 at all times. The first row starts at Δx/2, so this
   allows half of the gap to close; measured: 0.497 Δx, the lowest particle comes 0.003 Δx closer;
-- **spurious kinetic energy** below 1e-4 M g H, and its mean over the last tenth below its peak
-  (it decays). An oscillation of the whole column with ~1 % of Δx amplitude gives ~1e-5; measured
+- **spurious kinetic energy** below 1e-4 M g H, and its mean over the last tenth below 0.75 of its
+  peak (it decays: measured 0.26–0.47; a growing mode puts it near 1). An oscillation of the whole column with ~1 % of Δx amplitude gives ~1e-5; measured
   peaks 1.9–2.0e-5 (③) and 6.3–6.5e-6 (④), so the bound is 5 (③) to 15 (④) times the measured value;
 - **pressure error** below 7 %: ③ sits at 5.3–5.5 % at every resolution (the lattice offset of
   Finding 2), so 7 % catches a drift or an instability on top of the offset but not the offset
