@@ -51,6 +51,9 @@ SnapshotInfo read_info(hid_t file, const std::string& file_where, bool* ours) {
     read_optional(g, "Time", info.time, where);
     read_optional(g, "Step", info.step, where);
     read_optional(g, "SnapshotIndex", info.index, where);
+    for (auto [name, into] : {std::pair{"ThermalEnergyIntegrated", &info.thermal_integrated},
+                              std::pair{"ThermalEnergyRate", &info.thermal_rate}})
+        if (double v = 0.0; read_optional(g, name, v, where)) *into = v;
     if (!read_optional(g, "Dimension", info.dimension, where))
         info.dimension = coordinate_columns(file, file_where) == 2 ? 2 : 3;
     if (h5::has_attribute(g, "RunName")) info.run_name = h5::read_string_attribute(g, "RunName", where);

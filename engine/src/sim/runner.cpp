@@ -56,6 +56,8 @@ class Run {
                 io::SnapshotInfo info;
                 Particles<Dim> state = io::read_snapshot<Dim>(*opt_.restart, &info);
                 sim.emplace(sc_, std::move(state), info.time, info.step);
+                if (info.thermal_integrated && info.thermal_rate)
+                    sim->resume_thermal_ledger({*info.thermal_integrated, *info.thermal_rate});
                 first_index = info.index + 1;
             } else {
                 sim.emplace(sc_, initial_fluid<Dim>(sc_));
@@ -178,6 +180,9 @@ class Run {
             info.periodic[k] = sim.box().periodic[k];
         }
         info.compression = sc_.output.compression;
+        const auto ledger = sim.thermal_ledger();
+        info.thermal_integrated = ledger.integrated;
+        info.thermal_rate = ledger.rate;
         const fs::path file = opt_.out_dir / snapshot_name(index);
         io::write_snapshot<Dim>(file, sim.particles(), info);
         io::write_xdmf(file);

@@ -67,7 +67,7 @@ Simulation<Dim>::Simulation(const Scenario& sc, Particles<Dim> particles, bool r
         kappa_[i] = mat.conductivity;
     }
     if (restart) {
-        thermal_integrated_ = thermal_energy();  // the integral restarts from the snapshot's EOS energy
+        thermal_integrated_ = thermal_energy();  // unless the snapshot's ledger is resumed (runner.cpp)
         return;
     }
     for (std::size_t i = 0; i < p_.n_fluid; ++i) {

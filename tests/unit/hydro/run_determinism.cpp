@@ -86,6 +86,13 @@ TEST_CASE("A run restarted from its middle snapshot ends bitwise identical to th
         const auto end_a = io::read_snapshot<2>(a.snapshots.back());
         const auto end_b = io::read_snapshot<2>(b.snapshots.back());
         require_identical(end_a, end_b);
+        // The diagnostics' integrated thermal energy continues too (the snapshot carries its ledger).
+        io::SnapshotInfo info_a, info_b;
+        io::read_snapshot<2>(a.snapshots.back(), &info_a);
+        io::read_snapshot<2>(b.snapshots.back(), &info_b);
+        REQUIRE(info_a.thermal_integrated.has_value());
+        CHECK(*info_b.thermal_integrated == *info_a.thermal_integrated);
+        CHECK(*info_b.thermal_rate == *info_a.thermal_rate);
     }
     fs::remove_all(root);
 }

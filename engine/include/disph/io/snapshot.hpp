@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,9 @@ struct SnapshotInfo {
     std::array<double, 3> box_lo{}, box_hi{};
     std::array<bool, 3> periodic{};
     int compression = 4;               // deflate level, 0 = none
+    // The diagnostics' thermal-energy integral and the rate it was last advanced with (Simulation::ThermalLedger),
+    // so that a restart continues it; absent in snapshots written before they were stored.
+    std::optional<double> thermal_integrated, thermal_rate;  // [J], [W]
 };
 
 // Writes file (via file.tmp, fsync, rename). Besides the contract datasets it stores the state a bitwise

@@ -40,6 +40,19 @@ class Simulation {
     // Continues from a snapshot holding fluid and wall particles with their rates (io::write_snapshot).
     Simulation(const Scenario& sc, Particles<Dim> state, double time, std::uint64_t step);
 
+    // Diagnostics::thermal_integrated and the rate of the last evaluation, which the next step's trapezoid
+    // needs: stored in snapshots so that a restart continues the integral bit for bit.
+    struct ThermalLedger {
+        double integrated = 0.0;  // [J]
+        double rate = 0.0;        // [W]
+    };
+    ThermalLedger thermal_ledger() const { return {thermal_integrated_, thermal_rate_}; }
+    void resume_thermal_ledger(const ThermalLedger& l) {
+        thermal_integrated_ = l.integrated;
+        thermal_rate_ = l.rate;
+        thermal_rate_known_ = true;
+    }
+
   private:
     Simulation(const Scenario& sc, Particles<Dim> particles, bool restart);
 
