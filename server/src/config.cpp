@@ -27,10 +27,10 @@ void take(const nlohmann::json& j, const char* key, T& into) {
 const nlohmann::json& config_schema() { return compiled_config_schema().document(); }
 
 void apply_config(Config& c, const nlohmann::json& j) {
-    if (const auto violations = compiled_config_schema().violations(j); !violations.empty()) {
-        std::vector<SpecError::Entry> entries;
-        for (const auto& v : violations) entries.push_back({v.pointer.empty() ? "/" : v.pointer, v.message});
-        throw std::runtime_error(one_line_summary(entries));
+    if (auto violations = compiled_config_schema().violations(j); !violations.empty()) {
+        for (auto& v : violations)
+            if (v.pointer.empty()) v.pointer.push_back('/');  // the document itself
+        throw std::runtime_error(one_line_summary(violations));
     }
     take(j, "listen", c.listen);
     if (j.contains("data")) c.data = j.at("data").get<std::string>();

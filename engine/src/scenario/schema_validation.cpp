@@ -22,11 +22,8 @@ namespace detail {
 const nlohmann::json& resolve_schema_ref(const nlohmann::json& node) { return compiled_scenario_schema().resolve(node); }
 
 void validate_against_schema(const nlohmann::json& spec) {
-    const auto violations = compiled_scenario_schema().violations(spec);
-    if (violations.empty()) return;
-    std::vector<SpecError::Entry> entries;
-    for (const auto& v : violations) entries.push_back({v.pointer, v.message});
-    throw SpecError(std::move(entries));
+    if (auto violations = compiled_scenario_schema().violations(spec); !violations.empty())
+        throw SpecError(std::move(violations));
 }
 
 }  // namespace detail

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "disph/kernels/kernel.hpp"
+#include "disph/scenario/json_schema.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -19,10 +20,7 @@ namespace disph {
 // once: what() is the first on one line with the pointers of the others, entries() holds them all.
 class SpecError : public std::runtime_error {
   public:
-    struct Entry {
-        std::string pointer;
-        std::string message;
-    };
+    using Entry = JsonSchema::Violation;  // a pointer and a message
     SpecError(std::string pointer, const std::string& message) : SpecError(std::vector<Entry>{{std::move(pointer), message}}) {}
     explicit SpecError(std::vector<Entry> entries);  // at least one (std::logic_error otherwise)
     const std::string& pointer() const { return entries_.front().pointer; }  // of the first
