@@ -4,7 +4,9 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <fstream>
 #include <iostream>
+#include <utility>
 
 using namespace disph;
 
@@ -101,4 +103,43 @@ TEST_CASE("Ideal gas: the integrated thermal energy equals the EOS one to round-
         INFO(scheme << (corrected ? " + gradient correction" : ""));
         CHECK(worst < 1e-12);  // ~1e-16 per step of summation round-off
     }
+}
+
+TEST_CASE("A liquid filling a closed box keeps its volume and its mean pressure while particles are shifted",
+          "[verification][conservation][walls]") {
+    // The slow viscous diapir of the stability matrix (walls on every side, default numerics: shifting on).
+    // The box fixes the fluid's volume Σ m/ρ, which the continuity schemes hold (docs/physics.md, "Closed
+    // containers keep their volume"); without that the discrete continuity equation let it grow by 5e-4 per
+    // second and the mean pressure fell by 6 % in 2 s. With the volume fixed, the mean pressure can change
+    // only as the density is redistributed: the centre of mass sinks by 0.1 mm by t = 2 s, i.e. by
+    // g Δz M/A ≈ 2e-3 Pa of 19.6 Pa, and the EOS's curvature adds less, so 1 % is a wide bound.
+    std::ifstream in(std::string(DISPH_SOURCE_DIR) + "/bench/stability-scenes/viscous-diapir-box-2d.json");
+    const Scenario sc = test::scenario_from(nlohmann::json::parse(in), {"/stop/time=2"});
+    Simulation<2> sim(sc, build_fluid<2>(sc, make_materials(sc)));
+    const auto volume_and_pressure = [&] {
+        const auto& p = sim.particles();
+        double volume = 0.0, pressure = 0.0;
+        for (std::size_t i = 0; i < p.n_fluid; ++i) {
+            volume += p.m[i] / p.rho[i];
+            pressure += p.P[i];
+        }
+        return std::pair{volume, pressure / static_cast<double>(p.n_fluid)};
+    };
+    const auto [v0, p0] = volume_and_pressure();
+    REQUIRE(sim.closed_volume() == Approx(v0).epsilon(1e-15));
+    while (sim.time() < sc.stop.time) sim.advance(sim.next_timestep(sc.stop.time, Limiter::stop));
+    const auto [v1, p1] = volume_and_pressure();
+    std::cout << "closed diapir box: volume change " << v1 / v0 - 1.0 << ", mean pressure " << p0 << " -> " << p1
+              << " Pa after " << sim.step() << " steps\n";
+    CHECK(std::abs(v1 / v0 - 1.0) < 1e-12);  // one common factor per step: round-off only
+    CHECK(std::abs(p1 / p0 - 1.0) < 0.01);
+}
+
+TEST_CASE("A fluid under a free surface or short of filling its box has no volume constraint", "[verification][conservation]") {
+    // A free-surface boundary (the RTI example), and a liquid in a closed box with an empty space above it.
+    const Scenario rti = test::scenario_from(test::load_example("rti-iron-silicate-2d.json"), {});
+    CHECK(Simulation<2>(rti, build_fluid<2>(rti, make_materials(rti))).closed_volume() == 0.0);
+    std::ifstream in(std::string(DISPH_SOURCE_DIR) + "/bench/stability-scenes/slosh-free-surface-2d.json");
+    const Scenario slosh = test::scenario_from(nlohmann::json::parse(in), {});
+    CHECK(Simulation<2>(slosh, build_fluid<2>(slosh, make_materials(slosh))).closed_volume() == 0.0);
 }

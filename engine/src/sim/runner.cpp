@@ -61,6 +61,7 @@ class Run {
                 sim.emplace(sc_, std::move(state), info.time, info.step);
                 if (info.thermal_integrated && info.thermal_rate)
                     sim->resume_thermal_ledger({*info.thermal_integrated, *info.thermal_rate});
+                if (info.closed_volume) sim->resume_closed_volume(*info.closed_volume);
                 first_index = info.index + 1;
                 last_written_step_ = info.step;
             } else {
@@ -191,6 +192,7 @@ class Run {
         const auto ledger = sim.thermal_ledger();
         info.thermal_integrated = ledger.integrated;
         info.thermal_rate = ledger.rate;
+        if (sim.closed_volume() > 0.0) info.closed_volume = sim.closed_volume();
         const fs::path file = opt_.out_dir / snapshot_name(index);
         io::write_snapshot<Dim>(file, sim.particles(), info);
         io::write_xdmf(file);

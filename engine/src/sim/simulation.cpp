@@ -6,6 +6,7 @@
 #include "disph/kernels/diffusion_stiffness.hpp"
 #include "disph/kernels/kernel.hpp"
 #include "disph/parallel/loops.hpp"
+#include "disph/sim/closed_volume.hpp"
 #include "disph/sim/parallel_error.hpp"
 
 #include <algorithm>
@@ -20,6 +21,10 @@ std::string particle_state(std::size_t i, double rho, double T, double P) {
     std::ostringstream os;
     os << "particle " << i << " (rho = " << rho << " kg/m^3, T = " << T << " K, P = " << P << " Pa)";
     return os.str();
+}
+
+SimulationError eos_range(const eos::RangeError& e, std::size_t i, double rho, double T, double P) {
+    return SimulationError("eos-range", std::string(e.what()) + " at " + particle_state(i, rho, T, P));
 }
 
 // The sums and extremes of diagnostics(), combined as block_sum does.
@@ -95,6 +100,7 @@ Simulation<Dim>::Simulation(const Scenario& sc, Particles<Dim> particles, bool r
         kappa_[i] = mat.conductivity;
     }
     check_walls();
+    if (continuity_density()) closed_volume_ = closed_domain_volume(sc_, box_, fluid_volume());
     if (restart) {
         thermal_integrated_ = thermal_energy();  // unless the snapshot's ledger is resumed (runner.cpp)
         return;
@@ -134,8 +140,7 @@ void Simulation<Dim>::eos_at(std::size_t i) {
     try {
         st = mat.eos->eval(p_.rho[i], p_.T[i]);
     } catch (const eos::RangeError& e) {
-        throw SimulationError("eos-range", std::string(e.what()) + " at " +
-                                               particle_state(i, p_.rho[i], p_.T[i], p_.P[i]));
+        throw eos_range(e, i, p_.rho[i], p_.T[i], p_.P[i]);
     }
     p_.P[i] = disph_ ? std::max(st.P, sc_.numerics.pressure_floor) : st.P;
     p_.cs[i] = std::sqrt(std::max(st.cs2, 0.0));
@@ -523,8 +528,52 @@ void Simulation<Dim>::shift(double dt) {
 
 // ρ is a state variable of the continuity schemes only; the others compute it from the positions.
 template <int Dim>
+bool Simulation<Dim>::continuity_density() const {
+    return disph_ && sc_.numerics.scheme != Scheme::disph_iterative;
+}
+
+template <int Dim>
 bool Simulation<Dim>::shifts_density() const {
-    return sc_.numerics.shifting && disph_ && sc_.numerics.scheme != Scheme::disph_iterative;
+    return sc_.numerics.shifting && continuity_density();
+}
+
+// Summed in order: the state must not depend on the thread count.
+template <int Dim>
+double Simulation<Dim>::fluid_volume() const {
+    double volume = 0.0;
+    for (std::size_t i = 0; i < p_.n_fluid; ++i) volume += p_.m[i] / p_.rho[i];
+    return volume;
+}
+
+// A fluid is not stretched below the pressure floor: where this step's evaluation found a particle at the floor
+// and its new (ρ, T) still gives less, ρ is raised to the floor's density at T, and the fluid opens between the
+// particles instead (cavitation; docs/physics.md, "Free surface and p ≤ 0").
+template <int Dim>
+void Simulation<Dim>::hold_floor_density() {
+    const double floor = sc_.numerics.pressure_floor;
+    const auto n = static_cast<Index>(p_.n_fluid);
+    ParallelError err;
+#pragma omp parallel for schedule(dynamic, parallel::light_chunk) if (parallel::split_light(n))
+    for (Index i = 0; i < n; ++i) {
+        if (p_.P[i] > floor) continue;
+        err.run([&] {
+            const eos::Eos& eos = *materials_[static_cast<std::size_t>(p_.material[i])].eos;
+            try {
+                if (eos.pressure(p_.rho[i], p_.T[i]) < floor) p_.rho[i] = eos.rho_from_PT(floor, p_.T[i], p_.rho[i]);
+            } catch (const eos::RangeError& e) {
+                throw eos_range(e, static_cast<std::size_t>(i), p_.rho[i], p_.T[i], p_.P[i]);
+            }
+        });
+    }
+    err.rethrow();
+}
+
+template <int Dim>
+void Simulation<Dim>::keep_closed_volume() {
+    const double scale = fluid_volume() / closed_volume_;
+    const auto n = static_cast<Index>(p_.n_fluid);
+#pragma omp parallel for schedule(dynamic, parallel::light_chunk) if (parallel::split_light(n))
+    for (Index i = 0; i < n; ++i) p_.rho[i] *= scale;
 }
 
 // Shifting re-samples the fluid, it does not compress it: the first-order changes ρ_i + δr_i·∇ρ are scaled by one
@@ -594,9 +643,10 @@ void Simulation<Dim>::advance(const TimeStep& ts) {
     for (Index i = 0; i < n; ++i) {
         p_.v[i] = v_half_[i] + p_.a[i] * (0.5 * dt);
         p_.T[i] = T_old_[i] + 0.5 * (dTdt_old_[i] + p_.dTdt[i]) * dt;
-        if (disph_ && sc_.numerics.scheme != Scheme::disph_iterative)
-            p_.rho[i] = rho_old_[i] + 0.5 * (drhodt_old_[i] + p_.drhodt[i]) * dt;
+        if (continuity_density()) p_.rho[i] = rho_old_[i] + 0.5 * (drhodt_old_[i] + p_.drhodt[i]) * dt;
     }
+    if (continuity_density() && sc_.numerics.pressure_floor > 0.0) hold_floor_density();
+    if (closed_volume_ > 0.0) keep_closed_volume();
     time_ += dt;
     ++step_;
     wall_limited_ = limited;

@@ -172,3 +172,22 @@ TEST_CASE("Shifting: the density change at a material interface is taken within 
     CHECK(near_interface > 50);
     CHECK(worst < 1.0);
 }
+
+TEST_CASE("Shifting: wall particles complete the support of every material's density gradient", "[hydro][shifting]") {
+    // Wall particles carry material −1 and the fluid's extrapolated ρ: leaving them out would cut the support
+    // of the particles next to a wall, and the gradient there would no longer be exact.
+    Scene s = lattice_scene(24, 0.3, false, 7);
+    for (std::size_t i = 0; i < s.p.size(); ++i)
+        if (s.p.x[i][1] < 0.25) s.p.material[i] = -1;
+    const Shift out = shift(s, 0.05);
+    double worst = 0.0;
+    std::size_t next_to_wall = 0;
+    for (std::size_t i = 0; i < s.p.size(); ++i) {
+        if (s.p.material[i] < 0 || !interior(s.p.x[i], 2.0 * s.p.h[i])) continue;
+        if (s.p.x[i][1] < 0.25 + 2.0 * s.p.h[i]) ++next_to_wall;
+        const Vec<2>& d = out.d[i];
+        worst = std::max(worst, std::abs(out.drho[i] - (0.3 * d[0] - 0.2 * d[1])) / (1e-9 * s.dx));
+    }
+    CHECK(next_to_wall > 50);
+    CHECK(worst < 1.0);
+}

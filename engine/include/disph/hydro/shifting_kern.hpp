@@ -70,7 +70,7 @@ ShiftSums<Dim> shift_sums(Index i, std::span<const Index> js, const ShiftView<Di
         s.shift += grad * (dV * (1.0 + shifting_R * r2 * r2));
         s.support += grad * dV;
         s.grad_T += grad * ((f.T[j] - f.T[i]) * dV);
-        const bool own = f.material[j] == f.material[i];
+        const bool own = f.material[j] == f.material[i] || f.material[j] < 0;  // walls (−1) complete every support
         if (own) s.grad_rho += grad * ((f.rho[j] - f.rho[i]) * dV);
         const Vec<Dim> vji = f.v[j] - f.v[i];
         for (int a = 0; a < Dim; ++a)

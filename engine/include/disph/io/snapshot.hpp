@@ -27,6 +27,7 @@ struct SnapshotInfo {
     // The diagnostics' thermal-energy integral and the rate it was last advanced with (Simulation::ThermalLedger),
     // so that a restart continues it; absent in snapshots written before they were stored.
     std::optional<double> thermal_integrated, thermal_rate;  // [J], [W]
+    std::optional<double> closed_volume;  // Simulation::closed_volume() [m^Dim], where it applies
 };
 
 // Writes file (via file.tmp, fsync, rename). Besides the contract datasets it stores the state a bitwise

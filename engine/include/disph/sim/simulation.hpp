@@ -54,6 +54,13 @@ class Simulation {
         thermal_rate_known_ = true;
     }
 
+    // Σ m/ρ that a fluid filling a closed domain keeps (sim/closed_volume.hpp), 0 where it does not apply;
+    // stored in snapshots so that a restart holds the same value.
+    double closed_volume() const { return closed_volume_; }
+    void resume_closed_volume(double v) {
+        if (closed_volume_ > 0.0) closed_volume_ = v;
+    }
+
   private:
     Simulation(const Scenario& sc, Particles<Dim> particles, bool restart);
 
@@ -95,8 +102,12 @@ class Simulation {
     void check_finite() const;
     void check_walls() const;         // wall-penetration if a fluid particle lies beyond a wall face
     void shift(double dt);            // particle shifting: displacement_ and the first-order field changes
+    bool continuity_density() const;  // ρ is a state variable (the continuity schemes ③ and ④)
     bool shifts_density() const;      // shifting changes ρ (the continuity schemes)
     void conserve_shifted_volume();   // the shifted densities keep Σ m/ρ
+    double fluid_volume() const;      // Σ m/ρ over fluid particles [m^Dim], summed in index order
+    void keep_closed_volume();        // one factor on all ρ restores closed_volume_
+    void hold_floor_density();        // no particle's (ρ, T) below the pressure floor (continuity schemes)
     double max_speed() const;         // max |v_i| over fluid particles [m/s]
     double thermal_energy() const;    // Σ m u(ρ, T) from the EOS [J]
     double thermal_rate() const;      // Σ (−P ΔV ∇·v + m Φ + Q) of the last evaluation [W]
@@ -120,6 +131,7 @@ class Simulation {
     double thermal_rate_ = 0.0;        // thermal_rate() at the last evaluation [W]
     bool thermal_rate_known_ = false;  // false after a restart until the first evaluation
     double thermal_integrated_ = 0.0;  // Diagnostics::thermal_integrated [J]
+    double closed_volume_ = 0.0;       // closed_volume()
     // Scratch, one entry per particle.
     std::vector<double> y_, div_sum_, curl_sum_, p_over_y2_, av_heating_, p_iter_, gradh_;
     std::vector<Vec<Dim>> v_half_;
