@@ -41,42 +41,29 @@ bool is_json_content_type(const std::string* ct) {
     return base == "application/json";
 }
 
-// The limits that the spec alone decides, before anything is built: steps, particles, memory.
-std::optional<Problem> check_size(const Scenario& sc, const Limits& limits, const std::string& prefix) {
+// The limits on work done before the estimate: the stop step and the lattice that build_walls scans.
+std::optional<Problem> check_work(const Scenario& sc, const SizeBound& b, const Limits& limits, const std::string& prefix) {
     if (sc.stop.steps > limits.max_steps)
         return limit_problem(prefix + "/stop/steps", "max_steps", static_cast<double>(sc.stop.steps),
                              static_cast<double>(limits.max_steps),
                              "/stop/steps is " + std::to_string(sc.stop.steps) + ", the server allows at most " +
                                  std::to_string(limits.max_steps));
-    const SizeBound b = bound_size(sc);
     const auto max_particles = static_cast<double>(limits.max_particles);
-    if (b.fluid > 2.0 * max_particles)  // a bound from bounding boxes: refuse only far beyond the limit
-        return limit_problem(prefix + "/regions", "max_particles", std::round(b.fluid), max_particles,
-                             "the regions would hold about " + count(b.fluid) + " particles, the server allows at most " +
-                                 std::to_string(limits.max_particles));
-    if (b.wall > max_particles)
-        return limit_problem(prefix + "/boundaries", "max_particles", b.wall, max_particles,
-                             "the walls around the domain would take " + count(b.wall) +
-                                 " particles, the server allows at most " + std::to_string(limits.max_particles));
     if (b.wall_lattice > 10.0 * max_particles)  // build_walls' work: a few ns per point
         return limit_problem(prefix + "/domain", "max_particles", b.wall_lattice, 10.0 * max_particles,
                              "placing the walls would scan a lattice of " + count(b.wall_lattice) +
                                  " points over the domain; the server scans at most ten times max_particles (" +
                                  count(10.0 * max_particles) + "): shrink the domain to the fluid or coarsen the spacing");
-    if (b.memory_bytes > 2.0 * static_cast<double>(limits.max_memory_bytes))
-        return limit_problem(prefix + "/regions", "max_memory_bytes", std::round(b.memory_bytes),
-                             static_cast<double>(limits.max_memory_bytes),
-                             "the job would need about " + count(b.memory_bytes) + " bytes, the server allows at most " +
-                                 std::to_string(limits.max_memory_bytes));
     return std::nullopt;
 }
 
-// The limits on the built initial state: exact particle counts, the cost model's memory and steps.
+// The limits on the spec's estimate (estimate_spec): particles (the fluid bounded above, the walls exact),
+// the cost model's memory, and the steps to /stop/time at the probe's initial time step.
 std::optional<Problem> check_estimate(const Estimate& e, const Scenario& sc, const Limits& limits, const std::string& prefix) {
     const std::uint64_t n = e.n_fluid + e.n_wall;
     if (n > limits.max_particles)
         return limit_problem(prefix + "/regions", "max_particles", static_cast<double>(n), static_cast<double>(limits.max_particles),
-                             "the scenario makes " + std::to_string(e.n_fluid) + " fluid + " + std::to_string(e.n_wall) +
+                             "the scenario makes up to " + std::to_string(e.n_fluid) + " fluid + " + std::to_string(e.n_wall) +
                                  " wall particles, the server allows at most " + std::to_string(limits.max_particles));
     if (e.memory_bytes > limits.max_memory_bytes)
         return limit_problem(prefix + "/regions", "max_memory_bytes", static_cast<double>(e.memory_bytes),
@@ -131,8 +118,8 @@ std::variant<CheckedSpec, Problem> check_submission(const Request& req, const Li
     CheckedSpec out;
     try {
         const Scenario sc = parse_scenario(*spec);
-        if (auto p = check_size(sc, limits, prefix)) return *p;
-        out.estimate = estimate_run(sc, threads);
+        if (auto p = check_work(sc, bound_size(sc), limits, prefix)) return *p;
+        out.estimate = estimate_spec(sc, threads);
         if (auto p = check_estimate(out.estimate, sc, limits, prefix)) return *p;
         out.normalised = sc.normalised;
         out.name = name.empty() ? sc.name : name;
@@ -144,7 +131,7 @@ std::variant<CheckedSpec, Problem> check_submission(const Request& req, const Li
         Problem p = problem(422, "invalid-scenario", "Scenario failed validation", one_line_summary(entries));
         for (const auto& entry : entries) p.errors.push_back({entry.pointer, entry.message});
         return p;
-    } catch (const std::exception& e) {  // the initial state cannot be evaluated: the job would fail at its start
+    } catch (const std::exception& e) {  // a region's reference state cannot be evaluated
         return spec_problem(prefix, std::string("initial state: ") + e.what());
     }
     return out;

@@ -2,7 +2,7 @@
 """Loopback tests of disphd against hostile requests and operator mishaps (standard library only).
 
 usage: disphd_hardening.py DISPHD SOURCE_DIR WORK_DIR GROUP
-GROUP: hostile-json | costly-specs | worker-faults | data-lock | restarts | disk-full | permissions | ownership |
+GROUP: hostile-json | costly-specs | validate-cost | worker-faults | data-lock | restarts | disk-full | permissions | ownership |
        http-protocol | slowloris | kill-cycles
 Each group starts its own server in WORK_DIR/GROUP and prints what it checked.
 """
@@ -123,6 +123,35 @@ def costly_specs():
                                                               "(measured 43.1 MB) -> 200")
     t0 = time.time()
     check(srv.stop(signal.SIGTERM) == 0 and time.time() - t0 < 15, f"SIGTERM -> exit 0 in {time.time() - t0:.1f} s")
+
+
+# ---------------------------------------------------------------------------------------------------
+def peak_rss(proc):
+    with open(f"/proc/{proc.pid}/status") as f:
+        return next(int(line.split()[1]) * 1024 for line in f if line.startswith("VmHWM:"))
+
+
+def validate_cost():
+    """/v1/validate answers from the spec alone: a scene whose initial state takes over a gigabyte to build."""
+    srv = Server(fresh("validate-cost"), "--config", write_config("validate-cost", {"limits": {"max_memory_bytes": 64 << 30}}))
+    _, _, blocker = srv.json("POST", "/v1/jobs", tiny_spec(steps=10**6))   # holds the one worker: nothing else runs
+    srv.wait_state(blocker["id"], ("running",))
+    idle = peak_rss(srv.proc)
+    spec = json.loads(open(os.path.join(SOURCE, "schemas/examples/uniform-pressure-3d.json")).read())
+    spec["regions"][0]["spacing"] = 20       # 125 000 fluid particles; at h = 3 dx about 10 kB each once built
+    spec["numerics"]["h_factor"] = 3.0
+    t0 = time.time()
+    status, _, v = srv.json("POST", "/v1/validate", spec)
+    seconds = time.time() - t0
+    check(status == 200 and v["estimate"]["basis"] == "spec" and v["particles"]["fluid"] == 125_000,
+          f"validate -> {status} from the spec: {v['particles']} particles")
+    check(v["memory_bytes"] > 1e9 and seconds < 2, f"the estimate says {v['memory_bytes'] / 1e9:.2f} GB, answered in {seconds:.2f} s")
+    status, _, job = srv.json("POST", "/v1/jobs", spec)
+    check(status == 201 and job["state"] == "accepted", "the same spec is accepted as a job")
+    grown = peak_rss(srv.proc) - idle
+    check(grown < 50e6, f"the server's peak resident memory grew by {grown / 1e6:.1f} MB over both (a build takes the gigabyte)")
+    srv.json("DELETE", f"/v1/jobs/{job['id']}")
+    check(srv.stop() == 0, "SIGTERM -> exit 0")
 
 
 # ---------------------------------------------------------------------------------------------------
@@ -431,6 +460,6 @@ def kill_cycles():
     check(srv.stop() == 0, "SIGTERM -> exit 0")
 
 
-run({"hostile-json": hostile_json, "costly-specs": costly_specs, "worker-faults": worker_faults, "data-lock": data_lock,
-     "restarts": restarts, "disk-full": disk_full, "permissions": permissions, "ownership": ownership,
+run({"hostile-json": hostile_json, "costly-specs": costly_specs, "validate-cost": validate_cost,
+     "worker-faults": worker_faults, "data-lock": data_lock, "restarts": restarts, "disk-full": disk_full, "permissions": permissions, "ownership": ownership,
      "http-protocol": http_protocol, "slowloris": slowloris, "kill-cycles": kill_cycles})

@@ -201,23 +201,6 @@ class Columns {
     std::map<std::array<double, 2>, HydrostaticColumn> columns_;
 };
 
-double density(const eos::Eos& eos, double P, double T, const std::string& pointer, const std::string& at) {
-    if (!std::isfinite(P) || P < 0.0)
-        throw SpecError(pointer + "/pressure", "the pressure at " + at + " is " + fmt(P) + " (must be >= 0)");
-    if (!std::isfinite(T) || !(T > 0.0))
-        throw SpecError(pointer + "/temperature", "the temperature at " + at + " is " + fmt(T) + " (must be > 0)");
-    double rho = 0.0;
-    try {
-        rho = eos.rho_from_PT(P, T);
-    } catch (const std::exception& err) {
-        throw SpecError(pointer, "no density for P = " + fmt(P) + " Pa, T = " + fmt(T) + " K at " + at +
-                                     ": " + err.what());
-    }
-    if (!std::isfinite(rho) || !(rho > 0.0))
-        throw SpecError(pointer, "the EOS gives density " + fmt(rho) + " at " + at);
-    return rho;
-}
-
 // (volume per particle)^(1/D): the spacing itself on a cubic lattice.
 template <int Dim>
 double mean_spacing(const RegionSpec& r, double V) {
@@ -270,6 +253,23 @@ std::vector<std::unique_ptr<eos::Eos>> make_materials(const Scenario& s) {
         }
     }
     return out;
+}
+
+double density(const eos::Eos& eos, double P, double T, const std::string& pointer, const std::string& at) {
+    if (!std::isfinite(P) || P < 0.0)
+        throw SpecError(pointer + "/pressure", "the pressure at " + at + " is " + fmt(P) + " (must be >= 0)");
+    if (!std::isfinite(T) || !(T > 0.0))
+        throw SpecError(pointer + "/temperature", "the temperature at " + at + " is " + fmt(T) + " (must be > 0)");
+    double rho = 0.0;
+    try {
+        rho = eos.rho_from_PT(P, T);
+    } catch (const std::exception& err) {
+        throw SpecError(pointer, "no density for P = " + fmt(P) + " Pa, T = " + fmt(T) + " K at " + at +
+                                     ": " + err.what());
+    }
+    if (!std::isfinite(rho) || !(rho > 0.0))
+        throw SpecError(pointer, "the EOS gives density " + fmt(rho) + " at " + at);
+    return rho;
 }
 
 template <int Dim>

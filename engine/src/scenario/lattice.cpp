@@ -20,15 +20,6 @@ double hex_step(int axis, double dx) { return axis == 0 ? dx : axis == 1 ? 0.5 *
 // The face-centred lattice is the cubic one of step dx/sqrt(2) with the points of odd index sum left out.
 double fc_step(double dx) { return dx / std::sqrt(2.0); }
 
-double step_along(Lattice lattice, int axis, double dx) {
-    switch (lattice) {
-        case Lattice::cubic:
-        case Lattice::relaxed: return dx;
-        case Lattice::hexagonal: return hex_step(axis, dx);
-        case Lattice::face_centred: return fc_step(dx);
-    }
-    return dx;
-}
 
 bool odd(long i) { return (i % 2 + 2) % 2 == 1; }
 
@@ -45,6 +36,16 @@ std::pair<long, long> index_range(double origin, double step, double lo, double 
 }
 
 }  // namespace
+
+double lattice_step(Lattice lattice, int axis, double dx) {
+    switch (lattice) {
+        case Lattice::cubic:
+        case Lattice::relaxed: return dx;
+        case Lattice::hexagonal: return hex_step(axis, dx);
+        case Lattice::face_centred: return fc_step(dx);
+    }
+    return dx;
+}
 
 double lattice_volume(int dim, Lattice lattice, double dx) {
     if (lattice == Lattice::cubic || lattice == Lattice::relaxed) return dim == 2 ? dx * dx : dx * dx * dx;
@@ -103,7 +104,7 @@ std::vector<Vec<Dim>> lattice_points(Lattice lattice, double dx, const Vec<Dim>&
     std::vector<Vec<Dim>> points;
     std::array<std::pair<long, long>, 3> range{};
     for (int k = 0; k < Dim; ++k) {
-        const double step = step_along(lattice, k, dx) * stretch[static_cast<std::size_t>(k)];
+        const double step = lattice_step(lattice, k, dx) * stretch[static_cast<std::size_t>(k)];
         range[static_cast<std::size_t>(k)] = index_range(origin[k], step, lo[k], hi[k]);
     }
     const auto [l0, l1] = Dim == 3 ? range[2] : std::pair<long, long>{0, 0};
@@ -113,7 +114,7 @@ std::vector<Vec<Dim>> lattice_points(Lattice lattice, double dx, const Vec<Dim>&
                 Vec<Dim> p = origin;
                 if (lattice != Lattice::hexagonal) {
                     if (lattice == Lattice::face_centred && odd(i + j + l)) continue;
-                    const double step = step_along(lattice, 0, dx);
+                    const double step = lattice_step(lattice, 0, dx);
                     p[0] += (static_cast<double>(i) + 0.5) * step;
                     p[1] += (static_cast<double>(j) + 0.5) * step;
                     if constexpr (Dim == 3) p[2] += (static_cast<double>(l) + 0.5) * step;

@@ -1,7 +1,10 @@
-// Predicting a run before it runs: the scene is built and evaluated once, the cost model does the rest.
+// Predicting a run before it runs: from the built and once evaluated scene, or from the spec alone; the cost
+// model does the rest.
 #include "disph/sim/estimate.hpp"
 
 #include "disph/parallel/thread_count.hpp"
+#include "disph/scenario/builder.hpp"
+#include "disph/scenario/expression.hpp"
 #include "disph/scenario/lattice.hpp"
 #include "disph/sim/cost_model_text.hpp"
 #include "disph/sim/runner.hpp"
@@ -25,48 +28,132 @@ int effective_threads(int threads) {
 #endif
 }
 
+// The spec's switches that the cost per particle-step depends on; the counts are the caller's.
+CostFeatures spec_features(const Scenario& sc) {
+    CostFeatures f;
+    f.dimension = sc.dimension;
+    f.viscosity = sc.physics.viscosity;
+    f.conduction = sc.physics.conduction;
+    f.artificial_viscosity = sc.physics.artificial_viscosity;
+    f.adaptive_h = sc.numerics.smoothing_length == NumericsSpec::SmoothingLength::adaptive;
+    f.iterative = sc.numerics.scheme == Scheme::disph_iterative;
+    f.gradient_correction = sc.numerics.gradient_correction;
+    f.shifting = sc.numerics.shifting;
+    f.full_stress = sc.physics.viscosity && sc.physics.viscous_stress == PhysicsSpec::ViscousStress::full;
+    return f;
+}
+
+void set_counts(Estimate& e, const Scenario& sc, double neighbors) {
+    const double n = static_cast<double>(std::max<std::uint64_t>(e.n_fluid, 1));
+    e.features = spec_features(sc);
+    e.features.fluid = n;
+    e.features.neighbors = neighbors;
+    e.features.wall_ratio = static_cast<double>(e.n_wall) / n;
+}
+
 template <int Dim>
 Estimate estimate_in(const Scenario& sc) {
     const Simulation<Dim> sim(sc, initial_fluid<Dim>(sc));
     const auto& p = sim.particles();
     Estimate e;
+    e.basis = "initial-state";
     e.n_fluid = p.n_fluid;
     e.n_wall = p.n_wall();
     const TimeStep ts = sim.next_timestep(std::numeric_limits<double>::infinity(), Limiter::output);
     e.dt = ts.dt;
     e.limiter = to_string(ts.limiter);
-    const double n = static_cast<double>(std::max<std::size_t>(p.n_fluid, 1));
-    e.features.dimension = Dim;
-    e.features.fluid = n;
-    e.features.neighbors = static_cast<double>(sim.neighbor_pairs()) / n;
-    e.features.wall_ratio = static_cast<double>(e.n_wall) / n;
-    e.features.viscosity = sc.physics.viscosity;
-    e.features.conduction = sc.physics.conduction;
-    e.features.artificial_viscosity = sc.physics.artificial_viscosity;
-    e.features.adaptive_h = sc.numerics.smoothing_length == NumericsSpec::SmoothingLength::adaptive;
-    e.features.iterative = sc.numerics.scheme == Scheme::disph_iterative;
-    e.features.gradient_correction = sc.numerics.gradient_correction;
-    e.features.shifting = sc.numerics.shifting;
-    e.features.full_stress = sc.physics.viscosity && sc.physics.viscous_stress == PhysicsSpec::ViscousStress::full;
+    set_counts(e, sc, static_cast<double>(sim.neighbor_pairs()) / static_cast<double>(std::max<std::size_t>(p.n_fluid, 1)));
     return e;
+}
+
+// The interval of a region's bounding box along axis k, clipped to the domain (a layer's: the domain's).
+std::pair<double, double> region_extent(const Scenario& sc, const RegionSpec& r, std::size_t k) {
+    double lo = sc.domain_min[k], hi = sc.domain_max[k];
+    if (r.shape.type == ShapeSpec::Type::box) lo = std::max(lo, r.shape.min[k]), hi = std::min(hi, r.shape.max[k]);
+    if (r.shape.type == ShapeSpec::Type::sphere)
+        lo = std::max(lo, r.shape.center[k] - r.shape.radius), hi = std::min(hi, r.shape.center[k] + r.shape.radius);
+    return {lo, std::max(lo, hi)};
+}
+
+std::array<double, 3> region_centre(const Scenario& sc, const RegionSpec& r) {
+    std::array<double, 3> c{};
+    for (std::size_t k = 0; k < static_cast<std::size_t>(sc.dimension); ++k) {
+        const auto [lo, hi] = region_extent(sc, r, k);
+        c[k] = 0.5 * (lo + hi);
+    }
+    return c;
+}
+
+// stable_timestep over one probe particle per region (estimate_spec in estimate.hpp).
+template <int Dim>
+TimeStep probe_timestep(const Scenario& sc) {
+    const auto eos = make_materials(sc);
+    const std::size_t n = sc.regions.size();
+    Particles<Dim> p;
+    p.resize(n);
+    p.n_fluid = n;
+    std::vector<double> eta(n), k(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const RegionSpec& r = sc.regions[i];
+        const auto material = static_cast<std::size_t>(r.material_index);
+        const auto at = region_centre(sc, r);
+        const double P = r.hydrostatic ? r.hydrostatic->pressure : ScalarField(r.pressure, Dim)(at);
+        const double T = r.adiabatic ? *r.adiabatic : ScalarField(r.temperature, Dim)(at);
+        const std::string pointer = "/regions/" + std::to_string(i);
+        const double rho = density(*eos[material], P, T, pointer, "the region's reference state");
+        eos::State st;
+        try {
+            st = eos[material]->eval(rho, T);
+        } catch (const std::exception& err) {
+            throw SpecError(pointer, std::string("the region's reference state: ") + err.what());
+        }
+        p.h[i] = sc.numerics.h_factor * std::pow(lattice_volume(Dim, r.lattice, r.spacing), 1.0 / Dim);
+        p.rho[i] = rho;
+        p.vsig[i] = std::sqrt(std::max(st.cs2, 0.0));  // c_i, the pair's second c below
+        p.c_V[i] = sc.materials[material].c_V.value_or(st.c_V);
+        for (int d = 0; d < Dim; ++d) p.a[i][d] = r.hydrostatic ? 0.0 : sc.physics.gravity[static_cast<std::size_t>(d)];
+        eta[i] = sc.materials[material].viscosity;
+        k[i] = sc.materials[material].conductivity;
+    }
+    // v_sig = c_i + c_j at rest, and any region may border any other: c_j the largest of all.
+    const double c_max = n ? *std::max_element(p.vsig.begin(), p.vsig.end()) : 0.0;
+    for (auto& v : p.vsig) v += c_max;
+    DiffusionLimits diff = diffusion_factors(sc, Dim);
+    diff.eta = sc.physics.viscosity ? eta.data() : nullptr;
+    diff.k = sc.physics.conduction && !sc.physics.isothermal ? k.data() : nullptr;
+    return stable_timestep(p, sc.numerics.cfl, sc.numerics.force_factor, diff);
+}
+
+// A count from a bound that may be far beyond any real run: saturated instead of overflowing.
+std::uint64_t saturated_count(double n) {
+    constexpr double most = static_cast<double>(std::uint64_t{1} << 62);
+    return static_cast<std::uint64_t>(std::llround(std::clamp(n, 0.0, most)));
 }
 
 double coefficient(const nlohmann::json& section, const char* key) { return section.at(key).get<double>(); }
 
-// Lattice points the regions' bounding boxes can hold (a hexagonal lattice packs up to ≈ 1.41 times more
-// than a cubic one of the same spacing).
+// An upper bound on the lattice points of each region (summed: a later region replaces earlier ones where
+// they overlap): a half-open interval of length L holds at most ceil(L / step) of a row's points, so the
+// region's bounding box clipped to the domain holds at most the product over the axes (half of it, rounded
+// up, on the face-centred lattice); a sphere also at most the ball of its radius grown by √D Δx (which holds
+// every point's cell) over the volume per point.
 double fluid_bound(const Scenario& sc) {
     double n = 0.0;
     for (const auto& r : sc.regions) {
+        const LatticeStretch stretch = region_stretch(sc, r);
         double points = 1.0;
         for (int k = 0; k < sc.dimension; ++k) {
             const auto K = static_cast<std::size_t>(k);
-            double extent = sc.domain_max[K] - sc.domain_min[K];
-            if (r.shape.type == ShapeSpec::Type::box) extent = r.shape.max[K] - r.shape.min[K];
-            if (r.shape.type == ShapeSpec::Type::sphere) extent = std::min(extent, 2.0 * r.shape.radius);
-            points *= extent / r.spacing + 1.0;
+            const auto [lo, hi] = region_extent(sc, r, K);
+            points *= std::ceil((hi - lo) / (lattice_step(r.lattice, k, r.spacing) * stretch[K]));
         }
-        n += 1.5 * points;
+        if (r.lattice == Lattice::face_centred) points = std::ceil(points / 2.0);
+        if (r.shape.type == ShapeSpec::Type::sphere) {
+            const double R = r.shape.radius + std::sqrt(static_cast<double>(sc.dimension)) * r.spacing;
+            const double ball = sc.dimension == 2 ? std::numbers::pi * R * R : 4.0 / 3.0 * std::numbers::pi * R * R * R;
+            points = std::min(points, std::ceil(ball / lattice_volume(sc.dimension, r.lattice, r.spacing)));
+        }
+        n += points;
     }
     return n;
 }
@@ -96,6 +183,30 @@ std::pair<double, double> wall_lattice(const Scenario& sc) {
         any_wall = any_wall || layers(b.lower) > 0.0 || layers(b.upper) > 0.0;
     }
     return any_wall ? std::pair{extended, extended - inside} : std::pair{0.0, 0.0};
+}
+
+// The cost model's steps, time and memory for the counts, features and dt already in `e`.
+void predict(Estimate& e, const Scenario& sc, int threads) {
+    const nlohmann::json& model = cost_model();
+    e.model_version = model.at("version").get<std::string>();
+    e.threads = effective_threads(threads);
+    e.steps = steps_at_constant_dt(sc, e.dt);
+    e.particle_steps = static_cast<double>(e.n_fluid) * static_cast<double>(e.steps);
+    e.cost_per_particle_step = cost_per_particle_step(model, e.features);
+    const double n_all = static_cast<double>(e.n_fluid + e.n_wall);
+    const nlohmann::json& setup = model.at("setup_seconds");
+    const double snapshots = static_cast<double>(sc.stop.time > 0.0 ? output_times(sc).size() + 1 : 2);  // with t = 0
+    const double setup_seconds = coefficient(setup, "base") + coefficient(setup, "per_particle") * n_all +
+                                 coefficient(setup, "per_particle_snapshot") * n_all * snapshots;
+    const double speedup = e.threads * model.at("parallel_efficiency").get<double>();
+    e.cpu_seconds = setup_seconds + e.particle_steps * e.cost_per_particle_step;
+    e.wall_seconds = setup_seconds + e.particle_steps * e.cost_per_particle_step / speedup;
+    CostFeatures rebuilt = e.features;
+    rebuilt.rebuild_fraction = 1.0;
+    e.cost_per_particle_step_rebuilt = cost_per_particle_step(model, rebuilt);
+    e.cpu_seconds_rebuilt = setup_seconds + e.particle_steps * e.cost_per_particle_step_rebuilt;
+    e.wall_seconds_rebuilt = setup_seconds + e.particle_steps * e.cost_per_particle_step_rebuilt / speedup;
+    e.memory_bytes = saturated_count(memory_bytes(model, sc.dimension, n_all, e.features.neighbors));
 }
 
 }  // namespace
@@ -159,32 +270,28 @@ std::uint64_t steps_at_constant_dt(const Scenario& sc, double dt) {
 
 Estimate estimate_run(const Scenario& sc, int threads) {
     Estimate e = sc.dimension == 2 ? estimate_in<2>(sc) : estimate_in<3>(sc);
-    const nlohmann::json& model = cost_model();
-    e.model_version = model.at("version").get<std::string>();
-    e.threads = effective_threads(threads);
-    e.steps = steps_at_constant_dt(sc, e.dt);
-    e.particle_steps = static_cast<double>(e.n_fluid) * static_cast<double>(e.steps);
-    e.cost_per_particle_step = cost_per_particle_step(model, e.features);
-    const double n_all = static_cast<double>(e.n_fluid + e.n_wall);
-    const nlohmann::json& setup = model.at("setup_seconds");
-    const double snapshots = static_cast<double>(sc.stop.time > 0.0 ? output_times(sc).size() + 1 : 2);  // with t = 0
-    const double setup_seconds = coefficient(setup, "base") + coefficient(setup, "per_particle") * n_all +
-                                 coefficient(setup, "per_particle_snapshot") * n_all * snapshots;
-    const double speedup = e.threads * model.at("parallel_efficiency").get<double>();
-    e.cpu_seconds = setup_seconds + e.particle_steps * e.cost_per_particle_step;
-    e.wall_seconds = setup_seconds + e.particle_steps * e.cost_per_particle_step / speedup;
-    CostFeatures rebuilt = e.features;
-    rebuilt.rebuild_fraction = 1.0;
-    e.cost_per_particle_step_rebuilt = cost_per_particle_step(model, rebuilt);
-    e.cpu_seconds_rebuilt = setup_seconds + e.particle_steps * e.cost_per_particle_step_rebuilt;
-    e.wall_seconds_rebuilt = setup_seconds + e.particle_steps * e.cost_per_particle_step_rebuilt / speedup;
-    e.memory_bytes = static_cast<std::uint64_t>(std::llround(memory_bytes(model, sc.dimension, n_all, e.features.neighbors)));
+    predict(e, sc, threads);
+    return e;
+}
+
+Estimate estimate_spec(const Scenario& sc, int threads) {
+    const SizeBound b = bound_size(sc);
+    Estimate e;
+    e.basis = "spec";
+    e.n_fluid = saturated_count(b.fluid);
+    e.n_wall = saturated_count(b.wall);
+    const TimeStep ts = sc.dimension == 2 ? probe_timestep<2>(sc) : probe_timestep<3>(sc);
+    e.dt = ts.dt;
+    e.limiter = to_string(ts.limiter);
+    set_counts(e, sc, b.neighbors);
+    predict(e, sc, threads);
     return e;
 }
 
 nlohmann::json to_json(const Estimate& e) {
     const CostFeatures& f = e.features;
-    return {{"particles", {{"fluid", e.n_fluid}, {"wall", e.n_wall}}},
+    return {{"basis", e.basis},
+            {"particles", {{"fluid", e.n_fluid}, {"wall", e.n_wall}}},
             {"dt", e.dt},
             {"limiter", e.limiter},
             {"steps", e.steps},

@@ -14,6 +14,17 @@
 #include <sstream>
 
 namespace disph {
+
+DiffusionLimits diffusion_factors(const Scenario& sc, int dim) {
+    // The full stress diffuses compression with η + (ζ + (1 − 2/D)η) = 3η, three times the shear rate: its
+    // step is a third (the discrete spectral radius is 2.5–2.8 times the Laplacian's at h = 1.3–2 Δx).
+    const double viscous_stiffness = sc.physics.viscous_stress == PhysicsSpec::ViscousStress::full ? 3.0 : 1.0;
+    // The kernel's Laplacian stiffness relative to Wendland C2's (1 for C2), kernels/diffusion_stiffness.hpp.
+    const double kernel_scale = kernels::diffusion_step_scale(sc.numerics.kernel, dim);
+    return DiffusionLimits{nullptr, nullptr, sc.numerics.viscous_factor / viscous_stiffness * kernel_scale,
+                           sc.numerics.conduction_factor * kernel_scale, sc.numerics.inertia_factor};
+}
+
 namespace {
 
 std::string particle_state(std::size_t i, double rho, double T, double P) {
@@ -484,14 +495,9 @@ double Simulation<Dim>::thermal_energy() const {
 
 template <int Dim>
 TimeStep Simulation<Dim>::next_timestep(double t_next, Limiter clip_reason) const {
-    // The full stress diffuses compression with η + (ζ + (1 − 2/D)η) = 3η, three times the shear rate: its
-    // step is a third (the discrete spectral radius is 2.5–2.8 times the Laplacian's at h = 1.3–2 Δx).
-    const double viscous_stiffness = sc_.physics.viscous_stress == PhysicsSpec::ViscousStress::full ? 3.0 : 1.0;
-    // The kernel's Laplacian stiffness relative to Wendland C2's (1 for C2), kernels/diffusion_stiffness.hpp.
-    const double kernel_scale = kernels::diffusion_step_scale(sc_.numerics.kernel, Dim);
-    const DiffusionLimits diff{sc_.physics.viscosity ? eta_.data() : nullptr, conducts() ? kappa_.data() : nullptr,
-                               sc_.numerics.viscous_factor / viscous_stiffness * kernel_scale,
-                               sc_.numerics.conduction_factor * kernel_scale, sc_.numerics.inertia_factor};
+    DiffusionLimits diff = diffusion_factors(sc_, Dim);
+    diff.eta = sc_.physics.viscosity ? eta_.data() : nullptr;
+    diff.k = conducts() ? kappa_.data() : nullptr;
     TimeStep ts = stable_timestep(p_, sc_.numerics.cfl, sc_.numerics.force_factor, diff);
     if (!(ts.dt > 0.0) || !std::isfinite(ts.dt))
         throw SimulationError("bad-timestep", "no finite positive time step (dt = " + std::to_string(ts.dt) + ")");

@@ -213,12 +213,13 @@ TEST_CASE("A job resumes from the snapshots a crashed attempt left: records them
     REQUIRE(log.find("resuming from snapshot_0001.hdf5") != std::string::npos);
 }
 
-TEST_CASE("POST /v1/validate returns the run's estimate: exact particle count, steps, memory, time", "[server][handlers]") {
+TEST_CASE("POST /v1/validate returns the estimate from the spec: particle count, steps, memory, time", "[server][handlers]") {
     test::Fixture f("validate-estimate");
     const Response r = f.post_json("/v1/validate", test::tiny_spec(7));
     REQUIRE(r.status == 200);
     const auto v = body_of(r);
     const auto& e = v.at("estimate");
+    CHECK(e["basis"] == "spec");
     CHECK(e["particles"]["fluid"] == 100);
     CHECK(e["particles"]["wall"] == 60);
     CHECK(e["steps"] == 7);  // /stop/steps, no stop time

@@ -140,3 +140,28 @@ TEST_CASE("Estimate: a collapsed time step means more steps than any limit, neve
     CHECK(steps_at_constant_dt(sc, 1e-300) > 1'000'000'000'000ull);
     CHECK(steps_at_constant_dt(sc, 0.0) > 1'000'000'000'000ull);
 }
+
+TEST_CASE("Spec estimate: builds nothing and bounds the built estimate", "[sim][estimate]") {
+    for (const char* file : {"uniform-pressure-2d.json", "uniform-pressure-3d.json", "rti-iron-silicate-2d.json",
+                             "hydrostatic-column-2d.json", "sod-2d.json", "square-2d.json"}) {
+        INFO(file);
+        const Scenario sc = parse_scenario(example(file, {}));
+        const Estimate spec = estimate_spec(sc, 1), built = estimate_run(sc, 1);
+        CHECK(spec.basis == "spec");
+        CHECK(built.basis == "initial-state");
+        CHECK(spec.n_wall == built.n_wall);
+        CHECK(spec.n_fluid >= built.n_fluid);
+        // Within a row of each region's lattice; overlapping regions count the overlap in each (the two layers of
+        // rti-iron-silicate-2d, whose interface is an expression, both span the domain's height).
+        CHECK(static_cast<double>(spec.n_fluid) <= 1.02 * static_cast<double>(sc.regions.size() * built.n_fluid));
+        CHECK(spec.memory_bytes >= built.memory_bytes * 9 / 10);
+        CHECK(spec.dt == Approx(built.dt).epsilon(0.5));
+    }
+}
+
+TEST_CASE("Spec estimate: a viscosity of 1e300 Pa s gives a collapsed step from the spec alone", "[sim][estimate]") {
+    const Scenario sc = parse_scenario(example("uniform-pressure-2d.json", {"/materials/0/viscosity=1e300", "/physics/viscosity=true"}));
+    const Estimate e = estimate_spec(sc, 1);
+    CHECK(e.limiter == "viscous");
+    CHECK(e.steps > 1'000'000'000'000ull);
+}

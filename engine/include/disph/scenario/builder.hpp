@@ -6,6 +6,7 @@
 #include "disph/scenario/scenario.hpp"
 
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace disph {
@@ -18,6 +19,10 @@ std::vector<std::unique_ptr<eos::Eos>> make_materials(const Scenario& s);
 // rho = rho_from_PT(P, T) of its material, m = rho V (V the lattice volume per particle),
 // h = h_factor V^(1/D) (= h_factor dx on a cubic lattice), material index and id 0..N-1; other fields zero.
 // Throws SpecError naming the region when a field is out of range or the EOS has no density there.
+// The EOS's density at (P, T); a SpecError at `pointer` (its /pressure or /temperature for a value out of
+// range) naming the place `at` when there is none.
+double density(const eos::Eos& eos, double P, double T, const std::string& pointer, const std::string& at);
+
 template <int Dim>
 Particles<Dim> build_fluid(const Scenario& s, const std::vector<std::unique_ptr<eos::Eos>>& eos_per_material);
 

@@ -24,6 +24,11 @@ using Lattice = RegionSpec::Lattice;
 // dx^2 (centred square).
 double lattice_volume(int dim, Lattice lattice, double dx);
 
+// The distance between neighbouring rows of the lattice's points along `axis` (before a stretch): dx for the
+// cubic lattice and along axis 0 of the hexagonal one, dx sqrt(3)/2 between its rows, dx sqrt(2/3) between its
+// layers, dx/sqrt(2) for the face-centred one (whose points are half of that cubic lattice's).
+double lattice_step(Lattice lattice, int axis, double dx);
+
 // The smallest translation along `axis` that maps the lattice onto itself: a periodic domain must be a
 // whole number of these long for the lattice to tile it.
 double lattice_period(int dim, Lattice lattice, double dx, int axis);

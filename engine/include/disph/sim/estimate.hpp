@@ -1,5 +1,6 @@
-// A run's size and cost before it runs: particles, steps, memory and time from the built initial state and
-// the fitted cost model engine/data/cost-model.json (docs/cost-model.md).
+// A run's size and cost before it runs: particles, steps, memory and time from the fitted cost model
+// engine/data/cost-model.json (docs/cost-model.md), either with the built initial state (estimate_run) or
+// from the spec alone (estimate_spec), which builds nothing.
 #pragma once
 
 #include "disph/scenario/scenario.hpp"
@@ -27,6 +28,7 @@ struct CostFeatures {
 };
 
 struct Estimate {
+    std::string basis;             // "initial-state" (estimate_run) or "spec" (estimate_spec: bounds)
     std::uint64_t n_fluid = 0, n_wall = 0;
     double dt = 0.0;               // the initial stable time step [s]
     std::string limiter;           // and its limiting criterion
@@ -48,7 +50,8 @@ struct Estimate {
 const nlohmann::json& cost_model();
 
 // A scene's size from its spec alone, before anything is built, so that a caller can refuse it first:
-// the fluid particles bounded above from the regions' bounding boxes, the wall particles that build_walls
+// the fluid particles bounded above (per region: the rows of its lattice across its clipped bounding box, a
+// sphere also by its grown volume; overlaps counted twice), the wall particles that build_walls
 // places, the lattice points it visits to find them (the domain's lattice extended by the wall layers:
 // its work, which a tall empty domain makes far larger than the walls), and the cost model's memory with
 // the neighbours a lattice has within the list radius 2 (1 + skin) h. Regions only (a spec with
@@ -67,6 +70,15 @@ double memory_bytes(const nlohmann::json& model, int dimension, double particles
 
 // CPU seconds per fluid particle-step on one thread.
 double cost_per_particle_step(const nlohmann::json& model, const CostFeatures& f);
+
+// The estimate from the spec alone, nothing built (the job server's checks): the particles of bound_size
+// (the fluid an upper bound, the walls exact), its neighbours, and the initial time step of one probe
+// particle per region at the region's reference state (its fields at the centre of its box, or the
+// hydrostatic reference) at rest: the CFL limit with v_sig = c + the largest c of all regions (a pair at an
+// interface), the viscous and conduction limits, and
+// gravity as the acceleration unless the region is hydrostatic. Throws SpecError when a region's reference
+// state has no density.
+Estimate estimate_spec(const Scenario& sc, int threads);
 
 // Builds the scene and its initial state (one evaluation, no step) and predicts the run on `threads` threads
 // (0: the OpenMP default). Throws SpecError or SimulationError like the run itself would at its start.

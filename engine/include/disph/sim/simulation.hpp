@@ -33,6 +33,10 @@ class SimulationError : public std::runtime_error {
 template <int Dim>
 Box<Dim> make_box(const Scenario& sc);
 
+// The scenario's factors of the diffusive step limits (no per-particle η or k): the viscous factor over the
+// full stress's stiffness and both scaled to the kernel's Laplacian, and the variable-inertia factor.
+DiffusionLimits diffusion_factors(const Scenario& sc, int dim);
+
 template <int Dim>
 class Simulation {
   public:

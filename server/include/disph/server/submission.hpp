@@ -19,12 +19,11 @@ struct CheckedSpec {
     std::string name;
     double t_end = 0.0;
     std::uint64_t stop_steps = 0;
-    Estimate estimate;           // particles, steps, memory and time of the built initial state
+    Estimate estimate;           // particles, steps, memory and time from the spec alone (estimate_spec)
 };
 
-// The body is a spec, or {"scenario": spec, "name": "..."}. The JSON depth, the spec and every limit the
-// spec alone decides come first; only then is the initial state built once (estimate_run, `threads`) for
-// the exact counts, the memory and the steps.
+// The body is a spec, or {"scenario": spec, "name": "..."}. The JSON depth, the spec, then every limit
+// from the spec alone (bound_size, estimate_spec on `threads`): nothing is built, no particle allocated.
 std::variant<CheckedSpec, Problem> check_submission(const Request& req, const Limits& limits, int threads);
 
 }  // namespace disph::server
