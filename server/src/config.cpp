@@ -53,6 +53,7 @@ void apply_config(Config& c, const nlohmann::json& j) {
         take(*t, "body_seconds", c.timeouts.body_seconds);
         take(*t, "write_seconds", c.timeouts.write_seconds);
         take(*t, "shutdown_grace_seconds", c.timeouts.shutdown_grace_seconds);
+        take(*t, "handler_seconds", c.timeouts.handler_seconds);
     }
     if (const auto t = j.find("tokens"); t != j.end())
         for (const auto& e : *t)

@@ -26,7 +26,7 @@ struct Server::Impl {
     std::unique_ptr<Context> ctx;
     std::unique_ptr<SharedState> shared;
     net::io_context ioc;
-    net::thread_pool blocking{2};
+    net::thread_pool handlers{2};
     tcp::endpoint endpoint;
     std::optional<tcp::acceptor> acceptor;
     net::signal_set signals{ioc, SIGINT, SIGTERM};
@@ -110,7 +110,7 @@ Server::Server(Config config) : impl_(std::make_unique<Impl>(std::move(config)))
     for (const auto& id : rec.failed) std::cerr << "disphd: job " << id << " was running: failed or dismissed" << std::endl;
     m.runner = std::make_unique<JobRunner>(m.config, m.db_file);
     m.ctx = std::make_unique<Context>(Context{m.config, *m.store, m.metrics, m.auth});
-    m.shared = std::make_unique<SharedState>(*m.ctx, m.blocking);
+    m.shared = std::make_unique<SharedState>(*m.ctx, m.handlers);
     m.ctx->job_queued = [&m] { m.runner->wake(); };
     m.ctx->open_connections = [&m] { return m.shared->open.load(); };
     m.ctx->workers_alive = [&m] { return m.runner->alive(); };
@@ -149,7 +149,7 @@ int Server::run() {
     for (int i = 1; i < m.config.io_threads; ++i) io.emplace_back(serve);
     serve();
     for (auto& t : io) t.join();
-    m.blocking.join();
+    m.handlers.join();
     m.runner->stop();
     m.runner->join();
     std::cerr << "disphd: stopped" << std::endl;

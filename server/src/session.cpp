@@ -9,6 +9,7 @@
 #include <cctype>
 #include <iostream>
 #include <limits>
+#include <sstream>
 
 namespace disph::server {
 
@@ -51,6 +52,15 @@ Response service_unavailable(const std::string& detail) {
     return to_response(p);
 }
 
+Response handler_timeout(double limit) {
+    std::ostringstream os;
+    os << "the server did not finish this request within " << limit
+       << " s; it may still take effect (retry a submission with the same Idempotency-Key)";
+    Problem p = problem(503, "handler-timeout", "Request took too long", os.str());
+    p.headers = {{"Retry-After", "5"}};
+    return to_response(p);
+}
+
 }  // namespace
 
 void SharedState::add(const std::shared_ptr<Session>& s) {
@@ -71,7 +81,8 @@ void SharedState::close_idle_sessions() {
         if (auto s = w.lock()) s->close_if_idle();
 }
 
-Session::Session(tcp::socket&& socket, SharedState& state) : stream_(std::move(socket)), state_(state) {
+Session::Session(tcp::socket&& socket, SharedState& state)
+    : stream_(std::move(socket)), state_(state), deadline_(stream_.get_executor()) {
     ++state_.open;
     beast::error_code ec;
     const auto ep = stream_.socket().remote_endpoint(ec);
@@ -210,16 +221,29 @@ void Session::on_body(beast::error_code ec) {
     dispatch_request(keep_alive);
 }
 
+// The handler runs in the pool; on the session's strand its answer and its deadline race, and the first one is
+// sent. A handler past its deadline cannot be stopped: it finishes in the pool and its answer is dropped, so
+// the connection closes after the 503 (no later request may overtake it).
 void Session::dispatch_request(bool keep_alive) {
-    if (req_.method != "POST") {
-        respond(handle(state_.ctx, req_), keep_alive);
-        return;
-    }
-    net::post(state_.blocking, [self = shared_from_this(), keep_alive] {
+    handler_answered_ = false;
+    deadline_.expires_after(seconds(state_.ctx.config.timeouts.handler_seconds));
+    deadline_.async_wait([self = shared_from_this()](beast::error_code ec) {
+        if (ec || self->handler_answered_) return;
+        self->handler_answered_ = true;
+        self->respond(handler_timeout(self->state_.ctx.config.timeouts.handler_seconds), false);
+    });
+    net::post(state_.handlers, [self = shared_from_this(), keep_alive] {
         Response r = handle(self->state_.ctx, self->req_);
         net::post(self->stream_.get_executor(),
-                  [self, keep_alive, r = std::move(r)]() mutable { self->respond(std::move(r), keep_alive); });
+                  [self, keep_alive, r = std::move(r)]() mutable { self->answer_handler(std::move(r), keep_alive); });
     });
+}
+
+void Session::answer_handler(Response r, bool keep_alive) {
+    if (handler_answered_) return;  // the deadline answered
+    handler_answered_ = true;
+    deadline_.cancel();
+    respond(std::move(r), keep_alive);
 }
 
 void Session::respond(Response r, bool keep_alive) {

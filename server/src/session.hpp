@@ -31,9 +31,9 @@ class Session;
 
 // What all sessions share: the handler context and the shutdown state.
 struct SharedState {
-    SharedState(Context& c, net::thread_pool& pool) : ctx(c), blocking(pool) {}
+    SharedState(Context& c, net::thread_pool& pool) : ctx(c), handlers(pool) {}
     Context& ctx;
-    net::thread_pool& blocking;   // POST handlers (spec checks build the particles) run here, not on I/O threads
+    net::thread_pool& handlers;   // every handler runs here, off the I/O threads, so that its deadline can fire
     std::atomic<std::uint64_t> open{0};
     std::atomic<bool> draining{false};
     std::mutex mutex;
@@ -61,6 +61,7 @@ class Session : public std::enable_shared_from_this<Session> {
     void read_body();
     void on_body(beast::error_code ec);
     void dispatch_request(bool keep_alive);
+    void answer_handler(Response r, bool keep_alive);
     void respond(Response r, bool keep_alive);
     void stream_file(bool keep_alive);
     void on_written(bool keep_alive, beast::error_code ec);
@@ -70,6 +71,8 @@ class Session : public std::enable_shared_from_this<Session> {
 
     beast::tcp_stream stream_;
     SharedState& state_;
+    net::steady_timer deadline_;            // the running handler's (timeouts.handler_seconds)
+    bool handler_answered_ = false;         // by the handler or by its deadline, whichever came first
     beast::flat_buffer buffer_;
     std::optional<http::request_parser<http::empty_body>> header_parser_;
     std::optional<http::request_parser<http::string_body>> body_parser_;

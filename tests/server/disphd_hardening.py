@@ -2,10 +2,11 @@
 """Loopback tests of disphd against hostile requests and operator mishaps (standard library only).
 
 usage: disphd_hardening.py DISPHD SOURCE_DIR WORK_DIR GROUP
-GROUP: hostile-json | costly-specs | validate-cost | worker-faults | data-lock | restarts | disk-full | permissions | ownership |
+GROUP: hostile-json | costly-specs | validate-cost | handler-timeout | worker-faults | data-lock | restarts | disk-full | permissions | ownership |
        http-protocol | slowloris | kill-cycles
 Each group starts its own server in WORK_DIR/GROUP and prints what it checked.
 """
+import http.client
 import json
 import os
 import random
@@ -151,6 +152,46 @@ def validate_cost():
     grown = peak_rss(srv.proc) - idle
     check(grown < 50e6, f"the server's peak resident memory grew by {grown / 1e6:.1f} MB over both (a build takes the gigabyte)")
     srv.json("DELETE", f"/v1/jobs/{job['id']}")
+    check(srv.stop() == 0, "SIGTERM -> exit 0")
+
+
+# ---------------------------------------------------------------------------------------------------
+def handler_timeout():
+    """A handler past timeouts.handler_seconds: 503 and the connection closed; other clients are answered."""
+    srv = Server(fresh("handler-timeout"), "--config", write_config("handler-timeout", {"timeouts": {"handler_seconds": 0.5}}))
+    slow = tiny_spec()
+    region = slow["regions"][0]
+    slow["regions"] = [dict(region, shape={"type": "box", "min": [0, 0], "max": [100, 100]}) for _ in range(20_000)]
+    body = json.dumps(slow).encode()        # 20 000 regions: seconds of schema checks and parsing
+    answer = {}
+
+    def post():
+        t0 = time.time()
+        conn = http.client.HTTPConnection("127.0.0.1", srv.port, timeout=60)
+        conn.request("POST", "/v1/validate", body=body, headers=JS)
+        r = conn.getresponse()
+        answer.update(status=r.status, headers={k.lower(): v for k, v in r.getheaders()}, body=json.loads(r.read()),
+                      seconds=time.time() - t0, closed=r.will_close)
+        conn.close()
+
+    t = threading.Thread(target=post)
+    t.start()
+    time.sleep(0.2)
+    answers = []
+    while t.is_alive():
+        t0 = time.time()
+        answers.append((srv.request("GET", "/healthz")[0], time.time() - t0))
+        time.sleep(0.05)
+    t.join()
+    check(answer["status"] == 503 and answer["body"]["type"] == "/problems/handler-timeout" and answer["closed"]
+          and answer["headers"].get("retry-after") == "5" and 0.4 < answer["seconds"] < 2,
+          f"the slow validate -> {answer['status']} {answer['body'].get('type')} after {answer['seconds']:.2f} s, connection closed")
+    slowest = max(seconds for _, seconds in answers)
+    check(answers and all(status == 200 for status, _ in answers) and slowest < 0.3,
+          f"{len(answers)} /healthz requests answered meanwhile (slowest {slowest * 1000:.0f} ms)")
+    time.sleep(3)                            # the late answer of the slow handler is dropped
+    status, _, job = srv.json("POST", "/v1/jobs", tiny_spec(steps=5))
+    check(status == 201 and srv.wait_state(job["id"], ("successful",))["state"] == "successful", "a job still runs after it")
     check(srv.stop() == 0, "SIGTERM -> exit 0")
 
 
@@ -460,6 +501,6 @@ def kill_cycles():
     check(srv.stop() == 0, "SIGTERM -> exit 0")
 
 
-run({"hostile-json": hostile_json, "costly-specs": costly_specs, "validate-cost": validate_cost,
+run({"hostile-json": hostile_json, "costly-specs": costly_specs, "validate-cost": validate_cost, "handler-timeout": handler_timeout,
      "worker-faults": worker_faults, "data-lock": data_lock, "restarts": restarts, "disk-full": disk_full, "permissions": permissions, "ownership": ownership,
      "http-protocol": http_protocol, "slowloris": slowloris, "kill-cycles": kill_cycles})

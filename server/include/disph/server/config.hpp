@@ -23,6 +23,8 @@ struct Limits {
 
 struct Timeouts {
     double header_seconds = 30, body_seconds = 30, write_seconds = 30, shutdown_grace_seconds = 10;
+    // From a complete request to its handler's answer: later, 503 handler-timeout and the connection closes.
+    double handler_seconds = 15;
 };
 
 struct TokenEntry {
