@@ -55,6 +55,10 @@ void apply_config(Config& c, const nlohmann::json& j) {
         take(*t, "shutdown_grace_seconds", c.timeouts.shutdown_grace_seconds);
         take(*t, "handler_seconds", c.timeouts.handler_seconds);
     }
+    if (const auto h = j.find("health"); h != j.end()) {
+        take(*h, "queue_wait_seconds", c.health.queue_wait_seconds);
+        take(*h, "progress_seconds", c.health.progress_seconds);
+    }
     if (const auto t = j.find("tokens"); t != j.end())
         for (const auto& e : *t)
             c.tokens.push_back({e.at("name").get<std::string>(), e.at("sha256").get<std::string>(),

@@ -2,6 +2,7 @@
 
 #include "disph/scenario/scenario.hpp"
 #include "disph/server/crypto.hpp"
+#include "disph/server/health.hpp"
 #include "disph/server/http_range.hpp"
 #include "disph/server/problem.hpp"
 #include "disph/server/submission.hpp"
@@ -355,34 +356,27 @@ Response get_scenario_schema(Context&, const Request&, const Params&) {
     return r;
 }
 
-// 503 "degraded" when a job worker is gone or the data directory's file system has less than 64 MiB free.
+// 503 "degraded" when a job worker is gone, the disk is nearly full or the queue is stuck (health.hpp).
 Response get_health(Context& ctx, const Request&, const Params&) {
-    constexpr std::uint64_t min_free_bytes = 64ull << 20;
-    const auto counts = ctx.store.count_by_state();
-    std::vector<std::string> problems;
+    const Health h = check_health(ctx);
+    auto opt = [](const auto& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
     nlohmann::json workers = nullptr;
-    if (ctx.workers_alive) {
-        const int alive = ctx.workers_alive();
-        workers = {{"configured", ctx.config.workers}, {"alive", alive}};
-        if (alive < ctx.config.workers) problems.push_back("job workers are down");
-    }
-    std::error_code ec;
-    const auto space = fs::space(ctx.config.data, ec);
-    if (!ec && space.available < min_free_bytes) problems.push_back("the data directory has less than 64 MiB free");
-    return json_response(problems.empty() ? 200 : 503,
-                               {{"status", problems.empty() ? "ok" : "degraded"},
-                                {"problems", problems},
-                                {"version", code_version},
-                                {"workers", workers},
-                                {"disk_free_bytes", ec ? nlohmann::json(nullptr) : nlohmann::json(space.available)},
-                                {"queue", {{"accepted", counts.at("accepted")}, {"running", counts.at("running")}}}});
+    if (h.workers_alive) workers = {{"configured", ctx.config.workers}, {"alive", *h.workers_alive}, {"busy", *h.workers_busy}};
+    return json_response(h.problems.empty() ? 200 : 503,
+                         {{"status", h.problems.empty() ? "ok" : "degraded"},
+                          {"problems", h.problems},
+                          {"version", code_version},
+                          {"workers", workers},
+                          {"disk_free_bytes", opt(h.disk_free_bytes)},
+                          {"queue", {{"accepted", h.jobs.at("accepted")}, {"running", h.jobs.at("running")},
+                                     {"stuck", h.queue_stuck}, {"wait_seconds", opt(h.queue_wait_seconds)},
+                                     {"stalled", h.job_stalled}, {"progress_age_seconds", opt(h.progress_age_seconds)}}}});
 }
 
 Response get_metrics(Context& ctx, const Request&, const Params&) {
     Response r;
     r.set("Content-Type", "text/plain; version=0.0.4; charset=utf-8");
-    r.body = ctx.metrics.render(ctx.store.count_by_state(), ctx.store.count_failed_by_reason(), ctx.open_connections(),
-                                ctx.workers_alive ? ctx.workers_alive() : 0);
+    r.body = ctx.metrics.render(check_health(ctx), ctx.store.count_failed_by_reason(), ctx.open_connections());
     return r;
 }
 

@@ -135,6 +135,19 @@ void JobRunner::join() {
     threads_.clear();
 }
 
+namespace {
+
+// Counts a worker as busy while it runs a job, however the job ends.
+struct BusyWorker {
+    explicit BusyWorker(std::atomic<int>& n) : count(n) { ++count; }
+    ~BusyWorker() { --count; }
+    BusyWorker(const BusyWorker&) = delete;
+    BusyWorker& operator=(const BusyWorker&) = delete;
+    std::atomic<int>& count;
+};
+
+}  // namespace
+
 // A failure outside a job (the store cannot be opened or claimed from) costs the worker a second, never
 // its life: the next round opens a fresh connection.
 void JobRunner::worker(int index) {
@@ -144,6 +157,7 @@ void JobRunner::worker(int index) {
             Store store(db_file_);
             while (!stopping_) {
                 if (auto job = store.claim()) {
+                    const BusyWorker busy(busy_);
                     run_job(store, *job);
                     continue;
                 }

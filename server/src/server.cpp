@@ -114,6 +114,7 @@ Server::Server(Config config) : impl_(std::make_unique<Impl>(std::move(config)))
     m.ctx->job_queued = [&m] { m.runner->wake(); };
     m.ctx->open_connections = [&m] { return m.shared->open.load(); };
     m.ctx->workers_alive = [&m] { return m.runner->alive(); };
+    m.ctx->workers_busy = [&m] { return m.runner->busy(); };
 }
 
 Server::~Server() = default;

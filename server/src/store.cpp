@@ -115,6 +115,7 @@ class Store::Stmt {
         return text(c);
     }
     std::int64_t i64(int c) const { return sqlite3_column_int64(s_, c); }
+    bool is_null(int c) const { return sqlite3_column_type(s_, c) == SQLITE_NULL; }
     std::uint64_t u64(int c) const { return static_cast<std::uint64_t>(sqlite3_column_int64(s_, c)); }
     double real(int c) const { return sqlite3_column_double(s_, c); }
 
@@ -468,6 +469,16 @@ std::map<std::string, std::uint64_t> Store::count_failed_by_reason() {
     std::map<std::string, std::uint64_t> out;
     Stmt& s = stmt("SELECT coalesce(reason, ''), count(*) FROM jobs WHERE state = 'failed' GROUP BY reason");
     while (s.step()) out[s.text(0)] = s.u64(1);
+    return out;
+}
+
+std::optional<double> Store::stalest_seconds(const std::string& state) {
+    std::lock_guard lock(mutex_);
+    Stmt& s = stmt("SELECT max(unixepoch('now') - unixepoch(coalesce(updated, created))) FROM jobs WHERE state = ?1");
+    s.bind(1, state);
+    std::optional<double> out;
+    if (s.step() && !s.is_null(0)) out = static_cast<double>(s.i64(0));
+    s.reset();
     return out;
 }
 

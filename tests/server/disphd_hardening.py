@@ -2,7 +2,7 @@
 """Loopback tests of disphd against hostile requests and operator mishaps (standard library only).
 
 usage: disphd_hardening.py DISPHD SOURCE_DIR WORK_DIR GROUP
-GROUP: hostile-json | costly-specs | validate-cost | handler-timeout | worker-faults | data-lock | restarts | disk-full | permissions | ownership |
+GROUP: hostile-json | costly-specs | validate-cost | handler-timeout | stuck-queue | worker-faults | data-lock | restarts | disk-full | permissions | ownership |
        http-protocol | slowloris | kill-cycles
 Each group starts its own server in WORK_DIR/GROUP and prints what it checked.
 """
@@ -13,6 +13,7 @@ import random
 import resource
 import signal
 import socket
+import sqlite3
 import stat
 import subprocess
 import threading
@@ -196,6 +197,57 @@ def handler_timeout():
 
 
 # ---------------------------------------------------------------------------------------------------
+def stuck_queue():
+    """/healthz and /metrics report a running job without progress and an accepted job no idle worker takes.
+    Both are made by holding the store's write lock from outside (as a stuck disk or a hung writer would)."""
+    data = fresh("stuck-queue")
+    srv = Server(data, "--config", write_config("stuck-queue", {"health": {"queue_wait_seconds": 2, "progress_seconds": 2}}))
+    db = sqlite3.connect(os.path.join(data, "disphd.db"), isolation_level=None, timeout=30)
+
+    def health():
+        status, _, h = srv.json("GET", "/healthz")
+        _, _, metrics = srv.request("GET", "/metrics")
+        return status, h, metrics.decode()
+
+    _, _, job = srv.json("POST", "/v1/jobs", tiny_spec(steps=10**6))
+    srv.wait_state(job["id"], ("running",))
+    status, h, _ = health()
+    check(status == 200 and h["queue"]["stalled"] is False and h["workers"]["busy"] == 1, "a job running: healthy, 1 worker busy")
+    db.execute("BEGIN IMMEDIATE")           # the worker's next progress write waits (busy timeout 10 s)
+    time.sleep(3.5)
+    status, h, metrics = health()
+    check(status == 503 and h["queue"]["stalled"] and h["queue"]["progress_age_seconds"] >= 2
+          and any("no progress" in p for p in h["problems"]), f"no progress for 3.5 s -> 503: {h['problems']}")
+    check("disph_job_stalled 1" in metrics and "disph_healthy 0" in metrics, "/metrics: disph_job_stalled 1, disph_healthy 0")
+    db.execute("COMMIT")
+    t0 = time.time()
+    while health()[0] != 200 and time.time() - t0 < 10:
+        time.sleep(0.2)
+    status, h, metrics = health()
+    check(status == 200 and "disph_job_stalled 0" in metrics, f"progress again -> 200 after {time.time() - t0:.1f} s")
+    srv.json("DELETE", f"/v1/jobs/{job['id']}")
+    srv.wait_state(job["id"], ("dismissed",))
+
+    _, _, v = srv.json("POST", "/v1/validate", tiny_spec(steps=5))
+    db.execute("BEGIN IMMEDIATE")
+    db.execute("INSERT INTO jobs(id, name, body_hash, spec, state, p_stop_steps, created) VALUES "
+               "('00000000000000aa', 'queued-by-hand', '', ?, 'accepted', 5, strftime('%Y-%m-%dT%H:%M:%SZ', 'now', '-10 seconds'))",
+               (json.dumps(v["scenario"]),))
+    db.execute("COMMIT")
+    db.execute("BEGIN IMMEDIATE")           # the idle worker's next claim waits
+    status, h, metrics = health()
+    check(status == 503 and h["queue"]["stuck"] and h["queue"]["wait_seconds"] >= 2 and h["workers"]["busy"] == 0
+          and any("stuck" in p for p in h["problems"]), f"a job waiting 10 s, the worker idle -> 503: {h['problems']}")
+    check("disph_queue_stuck 1" in metrics, "/metrics: disph_queue_stuck 1")
+    db.execute("COMMIT")
+    check(srv.wait_state("00000000000000aa", ("successful",))["state"] == "successful", "released: the worker runs it")
+    status, h, metrics = health()
+    check(status == 200 and "disph_queue_stuck 0" in metrics and 'disph_jobs_failed' in metrics, "healthy again")
+    db.close()
+    check(srv.stop() == 0, "SIGTERM -> exit 0")
+
+
+# ---------------------------------------------------------------------------------------------------
 def worker_faults():
     data = fresh("worker-faults")
     srv = Server(data)
@@ -212,7 +264,7 @@ def worker_faults():
     check(srv.wait_state(b["id"], ("failed", "successful"), timeout=30)["state"] == "successful",
           "the worker survived: the next job runs once the directory is back")
     status, _, health = srv.json("GET", "/healthz")
-    check(status == 200 and health["workers"] == {"configured": 1, "alive": 1}, f"/healthz: workers {health.get('workers')}")
+    check(status == 200 and health["workers"]["configured"] == health["workers"]["alive"] == 1, f"/healthz: workers {health.get('workers')}")
     metrics = srv.request("GET", "/metrics")[2].decode()
     check('disph_jobs_failed{reason="io-error"} 1' in metrics and "disph_workers_alive 1" in metrics,
           "/metrics: failures by reason, workers alive")
@@ -501,6 +553,6 @@ def kill_cycles():
     check(srv.stop() == 0, "SIGTERM -> exit 0")
 
 
-run({"hostile-json": hostile_json, "costly-specs": costly_specs, "validate-cost": validate_cost, "handler-timeout": handler_timeout,
+run({"hostile-json": hostile_json, "costly-specs": costly_specs, "validate-cost": validate_cost, "handler-timeout": handler_timeout, "stuck-queue": stuck_queue,
      "worker-faults": worker_faults, "data-lock": data_lock, "restarts": restarts, "disk-full": disk_full, "permissions": permissions, "ownership": ownership,
      "http-protocol": http_protocol, "slowloris": slowloris, "kill-cycles": kill_cycles})

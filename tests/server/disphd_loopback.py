@@ -62,7 +62,8 @@ def lifecycle():
         status, _, schema = srv.json("GET", "/v1/schemas/scenario")
         check(status == 200 and schema["$schema"].startswith("http://json-schema.org/draft-07"), "scenario schema")
         status, _, health = srv.json("GET", "/healthz")
-        check(status == 200 and health["status"] == "ok" and health["queue"] == {"accepted": 0, "running": 0}, "healthz")
+        check(status == 200 and health["status"] == "ok" and health["queue"]["accepted"] == 0
+              and health["queue"]["running"] == 0 and health["queue"]["stuck"] is False, "healthz")
         status, h, metrics = srv.request("GET", "/metrics")
         text = metrics.decode()
         check(status == 200 and 'disph_jobs{state="successful"} 1' in text and 'disph_http_requests_total{code="201"} 1' in text

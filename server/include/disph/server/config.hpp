@@ -27,6 +27,12 @@ struct Timeouts {
     double handler_seconds = 15;
 };
 
+// When /healthz and /metrics call the queue stuck (seconds).
+struct HealthThresholds {
+    double queue_wait_seconds = 60;   // an accepted job waits this long while a worker is idle
+    double progress_seconds = 600;    // a running job reports no progress for this long
+};
+
 struct TokenEntry {
     std::string name;
     std::string sha256;                 // hex digest of the token
@@ -42,6 +48,7 @@ struct Config {
     int max_attempts = 3;
     Limits limits;
     Timeouts timeouts;
+    HealthThresholds health;
     std::vector<TokenEntry> tokens;
 };
 

@@ -24,6 +24,7 @@ struct Context {
     std::function<void()> job_queued = [] {};                   // wakes a job worker
     std::function<std::uint64_t()> open_connections = [] { return std::uint64_t{0}; };
     std::function<int()> workers_alive = nullptr;              // empty: no worker pool (handler tests)
+    std::function<int()> workers_busy = [] { return 0; };      // workers running a job
 };
 
 using Params = std::vector<std::string>;   // the path segments matched by ":name" in the route

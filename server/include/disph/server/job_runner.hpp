@@ -33,6 +33,8 @@ class JobRunner {
     void run_job(Store& store, const ClaimedJob& job);
     // Worker threads running (a worker outlives every error; fewer than configured only while starting or stopping).
     int alive() const { return alive_.load(); }
+    // Workers running a job.
+    int busy() const { return busy_.load(); }
 
   private:
     void worker(int index);
@@ -41,7 +43,7 @@ class JobRunner {
     const Config& config_;
     std::filesystem::path db_file_;
     std::atomic<bool> stopping_{false};
-    std::atomic<int> alive_{0};
+    std::atomic<int> alive_{0}, busy_{0};
     std::mutex mutex_;
     std::condition_variable wake_;
     std::vector<std::thread> threads_;

@@ -9,12 +9,13 @@
 
 namespace disph::server {
 
+struct Health;
+
 class Metrics {
   public:
     void observe(unsigned status, double seconds);
-    std::string render(const std::map<std::string, std::uint64_t>& jobs_by_state,
-                       const std::map<std::string, std::uint64_t>& failed_by_reason, std::uint64_t open_connections,
-                       int workers_alive) const;
+    std::string render(const Health& health, const std::map<std::string, std::uint64_t>& failed_by_reason,
+                       std::uint64_t open_connections) const;
 
     static constexpr std::array<double, 10> buckets = {0.0005, 0.001, 0.0025, 0.005, 0.01, 0.025, 0.05, 0.1, 0.5, 2.5};
 

@@ -128,6 +128,9 @@ class Store {
 
     std::map<std::string, std::uint64_t> count_by_state();
     std::map<std::string, std::uint64_t> count_failed_by_reason();
+    // Seconds since the stalest job in `state` last changed (accepted: queued or requeued; running: its
+    // last progress); none without such a job.
+    std::optional<double> stalest_seconds(const std::string& state);
 
     void add_token(const TokenEntry& t);
     // false: no token of that name.
