@@ -59,6 +59,10 @@ void apply_config(Config& c, const nlohmann::json& j) {
         take(*h, "queue_wait_seconds", c.health.queue_wait_seconds);
         take(*h, "progress_seconds", c.health.progress_seconds);
     }
+    if (const auto r = j.find("retention"); r != j.end()) {
+        take(*r, "finished_days", c.retention.finished_days);
+        take(*r, "check_seconds", c.retention.check_seconds);
+    }
     if (const auto t = j.find("tokens"); t != j.end())
         for (const auto& e : *t)
             c.tokens.push_back({e.at("name").get<std::string>(), e.at("sha256").get<std::string>(),

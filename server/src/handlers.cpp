@@ -3,6 +3,7 @@
 #include "disph/scenario/scenario.hpp"
 #include "disph/server/crypto.hpp"
 #include "disph/server/health.hpp"
+#include "disph/server/job_data.hpp"
 #include "disph/server/http_range.hpp"
 #include "disph/server/problem.hpp"
 #include "disph/server/submission.hpp"
@@ -125,6 +126,7 @@ nlohmann::json job_json(const JobRecord& j) {
           {"updates_per_second", p.updates_per_second}, {"eta_seconds", p.eta_seconds}}},
         {"particles", {{"fluid", j.n_fluid}, {"wall", j.n_wall}}},
         {"reason", opt(j.reason)},
+        {"data_deleted", opt(j.data_deleted)},
         {"message", j.message},
         {"links",
          {{"self", self}, {"snapshots", self + "/snapshots"}, {"log", self + "/log"}, {"diagnostics", self + "/diagnostics"}}},
@@ -239,10 +241,27 @@ Response retry_job(Context& ctx, const Request& req, const Params& p) {
         case RetryResult::Outcome::not_failed:
             return to_response(problem(409, "job-not-failed", "Only a failed job can be retried",
                                        "job " + res.job.id + " is " + res.job.state));
+        case RetryResult::Outcome::data_deleted:
+            return to_response(problem(409, "job-data-deleted", "The job's data was deleted",
+                                       "job " + res.job.id + " has no snapshots left to resume from"));
         case RetryResult::Outcome::retried: break;
     }
     ctx.job_queued();
     return json_response(202, job_json(res.job));
+}
+
+Response delete_data(Context& ctx, const Request& req, const Params& p) {
+    auto j = find_job(ctx, req, p.at(0));
+    if (auto* r = std::get_if<Response>(&j)) return *r;
+    const DataDeleteResult res = delete_job_data(ctx.config, ctx.store, p.at(0));
+    switch (res.outcome) {
+        case DataDeleteResult::Outcome::missing: return not_found("no job '" + p.at(0) + "'");
+        case DataDeleteResult::Outcome::not_finished:
+            return to_response(problem(409, "job-not-finished", "The job has not finished",
+                                       "job " + res.job.id + " is " + res.job.state + ": cancel it first"));
+        case DataDeleteResult::Outcome::deleted: break;
+    }
+    return json_response(200, job_json(res.job));
 }
 
 Response list_snapshots(Context& ctx, const Request& req, const Params& p) {

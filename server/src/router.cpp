@@ -29,6 +29,7 @@ const std::vector<Route>& routes() {
         {"GET", {"v1", "jobs", ":id", "log"}, get_log, "read"},
         {"GET", {"v1", "jobs", ":id", "diagnostics"}, get_diagnostics, "read"},
         {"POST", {"v1", "jobs", ":id", "retry"}, retry_job, "submit"},
+        {"DELETE", {"v1", "jobs", ":id", "data"}, delete_data, "submit"},
         {"POST", {"v1", "validate"}, post_validate, "read"},
         {"GET", {"v1", "schemas", "scenario"}, get_scenario_schema, "read"},
         {"GET", {"healthz"}, get_health, ""},

@@ -3,6 +3,7 @@
 #include "disph/server/auth.hpp"
 #include "disph/server/data_lock.hpp"
 #include "disph/server/handlers.hpp"
+#include "disph/server/job_data.hpp"
 #include "disph/server/job_runner.hpp"
 #include "disph/server/metrics.hpp"
 #include "disph/server/store.hpp"
@@ -31,6 +32,7 @@ struct Server::Impl {
     std::optional<tcp::acceptor> acceptor;
     net::signal_set signals{ioc, SIGINT, SIGTERM};
     net::steady_timer drain_timer{ioc};
+    net::steady_timer retention_timer{ioc};
     std::chrono::steady_clock::time_point drain_started;
 
     explicit Impl(Config c) : config(std::move(c)), ioc(std::max(1, config.io_threads)) {}
@@ -53,11 +55,31 @@ struct Server::Impl {
         });
     }
 
+    // Every retention.check_seconds, in the handler pool: delete the data of jobs past the retention.
+    void schedule_retention() {
+        if (!(config.retention.finished_days > 0.0)) return;
+        retention_timer.expires_after(std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+            std::chrono::duration<double>(config.retention.check_seconds)));
+        retention_timer.async_wait([this](beast::error_code ec) {
+            if (ec) return;
+            net::post(handlers, [this] {
+                try {
+                    if (const int n = apply_retention(config, *store))
+                        std::cerr << "disphd: retention: deleted the data of " << n << " jobs" << std::endl;
+                } catch (const std::exception& e) {
+                    std::cerr << "disphd: retention: " << e.what() << std::endl;
+                }
+            });
+            schedule_retention();
+        });
+    }
+
     void begin_shutdown() {
         std::cerr << "disphd: shutting down: no new connections, running jobs checkpoint and are requeued" << std::endl;
         shared->draining = true;
         beast::error_code ec;
         acceptor->close(ec);
+        retention_timer.cancel();
         runner->stop();
         shared->close_idle_sessions();
         drain_started = std::chrono::steady_clock::now();
@@ -134,6 +156,7 @@ int Server::run() {
         if (!ec) m.begin_shutdown();
     });
     m.do_accept();
+    m.schedule_retention();
     m.runner->start();
 
     auto serve = [&m] {

@@ -49,11 +49,16 @@ ALTER TABLE jobs ADD COLUMN spared INTEGER NOT NULL DEFAULT 0;
 ALTER TABLE jobs ADD COLUMN owner TEXT;
 CREATE INDEX jobs_owner_seq ON jobs(owner, seq);
 )sql",
+    // data_deleted: when a finished job's directory was deleted (DELETE /v1/jobs/ID/data or the retention).
+    R"sql(
+ALTER TABLE jobs ADD COLUMN data_deleted TEXT;
+)sql",
 };
 
 constexpr const char* job_columns =
     "seq, id, name, state, created, started, finished, attempts, cancel_requested, p_time, p_t_end, p_step, "
-    "p_stop_steps, p_dt, p_limiter, p_ups, p_eta, n_fluid, n_wall, reason, message, spec, owner";
+    "p_stop_steps, p_dt, p_limiter, p_ups, p_eta, n_fluid, n_wall, reason, message, spec, owner, data_deleted";
+constexpr int job_column_count = 24;  // the index of a column selected after job_columns
 
 constexpr int application_id = 0x44495350;  // "DISP"
 
@@ -223,6 +228,7 @@ JobRecord Store::read_job(Stmt& s) {
     j.message = s.text(20);
     j.spec = s.text(21);
     j.owner = s.opt_text(22);
+    j.data_deleted = s.opt_text(23);
     return j;
 }
 
@@ -251,7 +257,7 @@ SubmitResult Store::submit(const NewJob& job, std::uint64_t max_queued) {
         s.bind(1, *job.idempotency_key);
         if (s.step()) {
             out.job = read_job(s);
-            out.outcome = s.text(23) == job.body_hash ? SubmitResult::Outcome::existing : SubmitResult::Outcome::conflict;
+            out.outcome = s.text(job_column_count) == job.body_hash ? SubmitResult::Outcome::existing : SubmitResult::Outcome::conflict;
             s.reset();
             return out;
         }
@@ -389,8 +395,8 @@ RetryResult Store::retry(const std::string& id) {
     RetryResult out;
     auto j = job_locked(id);
     if (!j) return out;
-    out.outcome = RetryResult::Outcome::not_failed;
-    if (j->state == "failed") {
+    out.outcome = j->data_deleted ? RetryResult::Outcome::data_deleted : RetryResult::Outcome::not_failed;
+    if (j->state == "failed" && !j->data_deleted) {
         stmt("UPDATE jobs SET state = 'accepted', spared = attempts, reason = NULL, finished = NULL, "
              "message = 'retry requested; resumes from its last snapshot', updated = strftime('%Y-%m-%dT%H:%M:%SZ','now') "
              "WHERE id = ?1")
@@ -453,6 +459,35 @@ std::optional<SnapshotRecord> Store::snapshot(const std::string& job_id, const s
     std::optional<SnapshotRecord> out;
     if (s.step()) out = SnapshotRecord{s.text(0), s.u64(1), s.text(2), s.real(3), s.u64(4), s.text(5)};
     s.reset();
+    return out;
+}
+
+DataDeleteResult Store::mark_data_deleted(const std::string& id) {
+    std::lock_guard lock(mutex_);
+    Transaction tx(*this);
+    DataDeleteResult out;
+    auto j = job_locked(id);
+    if (!j) return out;
+    out.outcome = DataDeleteResult::Outcome::not_finished;
+    if (j->state == "successful" || j->state == "failed" || j->state == "dismissed") {
+        stmt("UPDATE jobs SET data_deleted = coalesce(data_deleted, strftime('%Y-%m-%dT%H:%M:%SZ','now')) WHERE id = ?1")
+            .bind(1, id)
+            .run();
+        stmt("DELETE FROM snapshots WHERE job_id = ?1").bind(1, id).run();
+        out.outcome = DataDeleteResult::Outcome::deleted;
+    }
+    out.job = *job_locked(id);
+    tx.commit();
+    return out;
+}
+
+std::vector<std::string> Store::finished_before(double days) {
+    std::lock_guard lock(mutex_);
+    Stmt& s = stmt("SELECT id FROM jobs WHERE state IN ('successful', 'failed', 'dismissed') AND data_deleted IS NULL "
+                   "AND unixepoch(finished) <= unixepoch('now') - ?1 ORDER BY seq");
+    s.bind(1, days * 86400.0);
+    std::vector<std::string> out;
+    while (s.step()) out.push_back(s.text(0));
     return out;
 }
 

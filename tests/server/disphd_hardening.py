@@ -2,7 +2,7 @@
 """Loopback tests of disphd against hostile requests and operator mishaps (standard library only).
 
 usage: disphd_hardening.py DISPHD SOURCE_DIR WORK_DIR GROUP
-GROUP: hostile-json | costly-specs | validate-cost | handler-timeout | stuck-queue | worker-faults | data-lock | restarts | disk-full | permissions | ownership |
+GROUP: hostile-json | costly-specs | validate-cost | handler-timeout | stuck-queue | job-data | worker-faults | data-lock | restarts | disk-full | permissions | ownership |
        http-protocol | slowloris | kill-cycles
 Each group starts its own server in WORK_DIR/GROUP and prints what it checked.
 """
@@ -244,6 +244,53 @@ def stuck_queue():
     status, h, metrics = health()
     check(status == 200 and "disph_queue_stuck 0" in metrics and 'disph_jobs_failed' in metrics, "healthy again")
     db.close()
+    check(srv.stop() == 0, "SIGTERM -> exit 0")
+
+
+# ---------------------------------------------------------------------------------------------------
+def job_data():
+    """DELETE /v1/jobs/ID/data by the owner, and the retention: the directory goes, the metadata stays."""
+    data = fresh("job-data")
+    os.makedirs(data)
+
+    def token(name):
+        out = subprocess.run([DISPHD, "token", "add", "--scopes", "submit", "--data", data, "--name", name],
+                             capture_output=True, text=True, check=True)
+        return {"Authorization": "Bearer " + out.stdout.strip()}
+
+    alice, bob = token("alice"), token("bob")
+    config = write_config("job-data", {"retention": {"finished_days": 4 / 86400, "check_seconds": 0.5}})
+    srv = Server(data, "--config", config)
+    _, _, long = srv.json("POST", "/v1/jobs", tiny_spec(steps=10**6, name="long"), alice)
+    srv.wait_state(long["id"], ("running",), headers=alice)
+    status, _, p = srv.json("DELETE", f"/v1/jobs/{long['id']}/data", None, alice)
+    check(status == 409 and p["type"] == "/problems/job-not-finished", "a running job's data -> 409 job-not-finished")
+    srv.json("DELETE", f"/v1/jobs/{long['id']}", None, alice)
+    srv.wait_state(long["id"], ("dismissed",), headers=alice)
+    _, _, done = srv.json("POST", "/v1/jobs", tiny_spec(steps=5, interval=0.0, name="done"), alice)
+    srv.wait_state(done["id"], ("successful",), headers=alice)
+    jobdir = os.path.join(data, "jobs", done["id"])
+    check(os.path.isdir(jobdir), "a finished job has its directory")
+    status, _, _ = srv.json("DELETE", f"/v1/jobs/{done['id']}/data", None, bob)
+    check(status == 404 and os.path.isdir(jobdir), "another token's DELETE …/data -> 404, nothing deleted")
+    status, _, j = srv.json("DELETE", f"/v1/jobs/{done['id']}/data", None, alice)
+    check(status == 200 and j["data_deleted"] and j["state"] == "successful" and not os.path.exists(jobdir),
+          f"the owner's DELETE …/data -> 200, directory gone, state kept, data_deleted {j['data_deleted']}")
+    _, _, lst = srv.json("GET", f"/v1/jobs/{done['id']}/snapshots", None, alice)
+    status, _, _ = srv.request("GET", f"/v1/jobs/{done['id']}/snapshots/snapshot_0000.hdf5", None, alice)
+    check(lst["snapshots"] == [] and status == 404, "no snapshots listed or served after it")
+    status, _, again = srv.json("DELETE", f"/v1/jobs/{done['id']}/data", None, alice)
+    check(status == 200 and again["data_deleted"] == j["data_deleted"], "a second DELETE …/data -> 200, same time")
+    longdir = os.path.join(data, "jobs", long["id"])
+    t0 = time.time()
+    while os.path.exists(longdir) and time.time() - t0 < 20:
+        time.sleep(0.2)
+    _, _, j = srv.json("GET", f"/v1/jobs/{long['id']}", None, alice)
+    check(not os.path.exists(longdir) and j["state"] == "dismissed" and j["data_deleted"],
+          f"the retention (4 s) deleted the dismissed job's data {time.time() - t0:.1f} s later")
+    _, _, fresh_job = srv.json("POST", "/v1/jobs", tiny_spec(steps=5, name="fresh"), alice)
+    srv.wait_state(fresh_job["id"], ("successful",), headers=alice)
+    check(os.path.isdir(os.path.join(data, "jobs", fresh_job["id"])), "a job finished just now keeps its data")
     check(srv.stop() == 0, "SIGTERM -> exit 0")
 
 
@@ -553,6 +600,6 @@ def kill_cycles():
     check(srv.stop() == 0, "SIGTERM -> exit 0")
 
 
-run({"hostile-json": hostile_json, "costly-specs": costly_specs, "validate-cost": validate_cost, "handler-timeout": handler_timeout, "stuck-queue": stuck_queue,
+run({"hostile-json": hostile_json, "costly-specs": costly_specs, "validate-cost": validate_cost, "handler-timeout": handler_timeout, "stuck-queue": stuck_queue, "job-data": job_data,
      "worker-faults": worker_faults, "data-lock": data_lock, "restarts": restarts, "disk-full": disk_full, "permissions": permissions, "ownership": ownership,
      "http-protocol": http_protocol, "slowloris": slowloris, "kill-cycles": kill_cycles})

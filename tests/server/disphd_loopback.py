@@ -256,7 +256,7 @@ def concurrency():
     t0 = time.time()
     while time.time() - t0 < 300:
         _, _, h = srv.json("GET", "/healthz")
-        if h["queue"] == {"accepted": 0, "running": 0}:
+        if h["queue"]["accepted"] == h["queue"]["running"] == 0:
             break
         time.sleep(0.2)
     _, _, page = srv.json("GET", "/v1/jobs?state=successful&limit=500")

@@ -33,6 +33,12 @@ struct HealthThresholds {
     double progress_seconds = 600;    // a running job reports no progress for this long
 };
 
+// Deleting the data of finished jobs (docs/server.md, Retention).
+struct Retention {
+    double finished_days = 0;        // 0: keep forever
+    double check_seconds = 3600;     // how often the server looks for expired jobs
+};
+
 struct TokenEntry {
     std::string name;
     std::string sha256;                 // hex digest of the token
@@ -49,6 +55,7 @@ struct Config {
     Limits limits;
     Timeouts timeouts;
     HealthThresholds health;
+    Retention retention;
     std::vector<TokenEntry> tokens;
 };
 

@@ -45,6 +45,7 @@ Response get_snapshot_file(Context& ctx, const Request& req, const Params& p);  
 Response get_log(Context& ctx, const Request& req, const Params& p);
 Response get_diagnostics(Context& ctx, const Request& req, const Params& p);
 Response retry_job(Context& ctx, const Request& req, const Params& p);
+Response delete_data(Context& ctx, const Request& req, const Params& p);   // a finished job's directory
 Response post_validate(Context& ctx, const Request& req, const Params& p);
 Response get_scenario_schema(Context& ctx, const Request& req, const Params& p);
 Response get_health(Context& ctx, const Request& req, const Params& p);

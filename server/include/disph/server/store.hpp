@@ -39,6 +39,7 @@ struct JobRecord {
     std::string message;
     std::string spec;                   // normalised spec JSON
     std::optional<std::string> owner;   // the submitting token's name (none: auth was off)
+    std::optional<std::string> data_deleted;  // when its directory was deleted (DELETE …/data, retention)
 };
 
 struct NewJob {
@@ -59,7 +60,12 @@ struct CancelResult {
 };
 
 struct RetryResult {
-    enum class Outcome { retried, not_failed, missing } outcome = Outcome::missing;
+    enum class Outcome { retried, not_failed, data_deleted, missing } outcome = Outcome::missing;
+    JobRecord job;
+};
+
+struct DataDeleteResult {
+    enum class Outcome { deleted, not_finished, missing } outcome = Outcome::missing;
     JobRecord job;
 };
 
@@ -93,7 +99,7 @@ class Store {
     Store(const Store&) = delete;
     Store& operator=(const Store&) = delete;
 
-    static constexpr int schema_version = 2;
+    static constexpr int schema_version = 3;
     // Brings the schema to schema_version, one BEGIN IMMEDIATE transaction per migration; refuses a newer database.
     void migrate();
     int user_version();
@@ -121,6 +127,12 @@ class Store {
     // At start-up: jobs left running -> accepted, or failed (attempts-exhausted) after max_attempts starts
     // that were not spared (crashes).
     Recovery recover(int max_attempts);
+
+    // A finished job's data is gone for good: marks it (once) and forgets its snapshots; the caller then
+    // deletes the directory. A job with deleted data cannot be retried.
+    DataDeleteResult mark_data_deleted(const std::string& id);
+    // Finished jobs whose data is kept and that finished at least `days` ago.
+    std::vector<std::string> finished_before(double days);
 
     void record_snapshot(const std::string& job_id, const SnapshotRecord& s);
     std::vector<SnapshotRecord> snapshots(const std::string& job_id);
