@@ -34,7 +34,10 @@ def main():
     args = ap.parse_args()
 
     data = tempfile.mkdtemp(prefix="disphd-load-")
-    proc = subprocess.Popen([args.disphd, "--listen", "127.0.0.1:0", "--data", data, "--threads-per-job", "1"],
+    config = os.path.join(data, "unlimited.json")   # the per-client request rate would cap what is measured
+    with open(config, "w") as f:
+        json.dump({"limits": {"max_requests_per_second_per_client": 0}}, f)
+    proc = subprocess.Popen([args.disphd, "--listen", "127.0.0.1:0", "--data", data, "--threads-per-job", "1", "--config", config],
                             stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
     try:
         port = int(proc.stdout.readline().strip().rsplit(":", 1)[1])

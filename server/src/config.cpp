@@ -47,6 +47,8 @@ void apply_config(Config& c, const nlohmann::json& j) {
         take(*l, "max_queued", c.limits.max_queued);
         take(*l, "max_connections", c.limits.max_connections);
         take(*l, "max_connections_per_client", c.limits.max_connections_per_client);
+        take(*l, "max_requests_per_second_per_client", c.limits.max_requests_per_second_per_client);
+        take(*l, "max_request_burst_per_client", c.limits.max_request_burst_per_client);
     }
     if (const auto t = j.find("timeouts"); t != j.end()) {
         take(*t, "header_seconds", c.timeouts.header_seconds);

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <iostream>
 #include <limits>
 #include <sstream>
@@ -49,6 +50,14 @@ std::optional<Response> framing_error(const Header& h) {
 Response service_unavailable(const std::string& detail) {
     Problem p = problem(503, "service-unavailable", "Service unavailable", detail);
     p.headers = {{"Retry-After", "5"}};
+    return to_response(p);
+}
+
+Response rate_limited(double rate, double wait) {
+    std::ostringstream os;
+    os << "this client sends more than " << rate << " requests per second";
+    Problem p = problem(429, "rate-limited", "Too many requests", os.str());
+    p.headers = {{"Retry-After", std::to_string(static_cast<long>(std::ceil(wait)))}};
     return to_response(p);
 }
 
@@ -164,6 +173,12 @@ void Session::on_header(beast::error_code ec) {
     req_.peer_is_loopback = peer_loopback_;
     if (state_.draining) {
         respond(service_unavailable("the server is shutting down"), false);
+        return;
+    }
+    double wait = 0.0;
+    const double now = std::chrono::duration<double>(started_.time_since_epoch()).count();
+    if (!state_.rates.take(peer_.to_string(), now, wait)) {
+        respond(rate_limited(state_.ctx.config.limits.max_requests_per_second_per_client, wait), false);
         return;
     }
     if (auto bad = framing_error(h)) {

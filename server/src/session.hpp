@@ -4,6 +4,7 @@
 
 #include "disph/server/handlers.hpp"
 #include "disph/server/http_types.hpp"
+#include "disph/server/rate_limiter.hpp"
 
 #include <utility>  // before Asio (Boost 1.74 with GCC 12)
 
@@ -31,9 +32,12 @@ class Session;
 
 // What all sessions share: the handler context and the shutdown state.
 struct SharedState {
-    SharedState(Context& c, net::thread_pool& pool) : ctx(c), handlers(pool) {}
+    SharedState(Context& c, net::thread_pool& pool)
+        : ctx(c), handlers(pool),
+          rates(c.config.limits.max_requests_per_second_per_client, c.config.limits.max_request_burst_per_client) {}
     Context& ctx;
     net::thread_pool& handlers;   // every handler runs here, off the I/O threads, so that its deadline can fire
+    RateLimiter rates;                // requests per client address
     std::atomic<std::uint64_t> open{0};
     std::atomic<bool> draining{false};
     std::mutex mutex;

@@ -2,7 +2,7 @@
 """Loopback tests of disphd against hostile requests and operator mishaps (standard library only).
 
 usage: disphd_hardening.py DISPHD SOURCE_DIR WORK_DIR GROUP
-GROUP: hostile-json | costly-specs | validate-cost | handler-timeout | stuck-queue | job-data | worker-faults | data-lock | restarts | disk-full | permissions | ownership |
+GROUP: hostile-json | costly-specs | validate-cost | handler-timeout | stuck-queue | job-data | rate-limit | worker-faults | data-lock | restarts | disk-full | permissions | ownership |
        http-protocol | slowloris | kill-cycles
 Each group starts its own server in WORK_DIR/GROUP and prints what it checked.
 """
@@ -291,6 +291,31 @@ def job_data():
     _, _, fresh_job = srv.json("POST", "/v1/jobs", tiny_spec(steps=5, name="fresh"), alice)
     srv.wait_state(fresh_job["id"], ("successful",), headers=alice)
     check(os.path.isdir(os.path.join(data, "jobs", fresh_job["id"])), "a job finished just now keeps its data")
+    check(srv.stop() == 0, "SIGTERM -> exit 0")
+
+
+# ---------------------------------------------------------------------------------------------------
+def rate_limit():
+    """A client past its request rate gets 429 with Retry-After; another client address is not slowed."""
+    srv = Server(fresh("rate-limit"), "--config", write_config("rate-limit", {"limits": {
+        "max_requests_per_second_per_client": 5, "max_request_burst_per_client": 10}}))
+
+    def get(source):
+        conn = http.client.HTTPConnection("127.0.0.1", srv.port, timeout=10, source_address=(source, 0))
+        conn.request("GET", "/v1/jobs")
+        r = conn.getresponse()
+        answer = (r.status, r.getheader("Retry-After"), json.loads(r.read()))
+        conn.close()
+        return answer
+
+    answers = [get("127.0.0.1") for _ in range(30)]
+    ok = sum(1 for a in answers if a[0] == 200)
+    limited = [a for a in answers if a[0] == 429]
+    check(10 <= ok <= 13 and len(limited) == 30 - ok, f"30 requests at once: {ok} answered, {len(limited)} refused (burst 10, 5/s)")
+    check(all(a[2]["type"] == "/problems/rate-limited" and int(a[1]) >= 1 for a in limited), "each refusal: 429 rate-limited, Retry-After >= 1")
+    check(all(get("127.0.0.2")[0] == 200 for _ in range(5)), "another client address is answered meanwhile")
+    time.sleep(1.2)
+    check(get("127.0.0.1")[0] == 200, "after Retry-After the client is answered again")
     check(srv.stop() == 0, "SIGTERM -> exit 0")
 
 
@@ -600,6 +625,6 @@ def kill_cycles():
     check(srv.stop() == 0, "SIGTERM -> exit 0")
 
 
-run({"hostile-json": hostile_json, "costly-specs": costly_specs, "validate-cost": validate_cost, "handler-timeout": handler_timeout, "stuck-queue": stuck_queue, "job-data": job_data,
+run({"hostile-json": hostile_json, "costly-specs": costly_specs, "validate-cost": validate_cost, "handler-timeout": handler_timeout, "stuck-queue": stuck_queue, "job-data": job_data, "rate-limit": rate_limit,
      "worker-faults": worker_faults, "data-lock": data_lock, "restarts": restarts, "disk-full": disk_full, "permissions": permissions, "ownership": ownership,
      "http-protocol": http_protocol, "slowloris": slowloris, "kill-cycles": kill_cycles})

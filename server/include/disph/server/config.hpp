@@ -19,6 +19,8 @@ struct Limits {
     std::uint64_t max_queued = 1000;
     std::uint64_t max_connections = 256;
     std::uint64_t max_connections_per_client = 64;   // per IP address
+    double max_requests_per_second_per_client = 50;  // per IP address, a token bucket; 0 = no limit
+    double max_request_burst_per_client = 200;       // requests a client may save up
 };
 
 struct Timeouts {
