@@ -6,7 +6,7 @@ option(DISPH_WITH_OPENMP "Parallelise particle loops with OpenMP" ON)
 option(DISPH_WERROR "Treat compiler warnings as errors" OFF)
 option(DISPH_NATIVE_ARCH "Compile with -march=native" OFF)
 option(DISPH_FUZZ "Build the libFuzzer harnesses in tests/fuzz (clang)" OFF)
-set(DISPH_SANITIZE "" CACHE STRING "Sanitizers to enable, e.g. address;undefined")
+set(DISPH_SANITIZE "" CACHE STRING "Sanitizers to enable, e.g. address;undefined (ON: address;undefined)")
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)

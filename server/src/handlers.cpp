@@ -13,7 +13,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
-#include <regex>
+#include <string_view>
 #include <sstream>
 #include <variant>
 
@@ -99,8 +99,14 @@ bool is_job_id(const std::string& s) {
 }
 
 bool is_snapshot_file_name(const std::string& s) {
-    static const std::regex pattern(R"(snapshot_[0-9]{4,9}\.(hdf5|xmf)|snapshots\.xmf)");
-    return std::regex_match(s, pattern);
+    if (s == "snapshots.xmf") return true;
+    const std::string_view prefix = "snapshot_";
+    if (s.compare(0, prefix.size(), prefix) != 0) return false;
+    const std::size_t digits_end = s.find_first_not_of("0123456789", prefix.size());
+    if (digits_end == std::string::npos) return false;
+    const std::size_t digits = digits_end - prefix.size();
+    const std::string extension = s.substr(digits_end);
+    return digits >= 4 && digits <= 9 && (extension == ".hdf5" || extension == ".xmf");
 }
 
 nlohmann::json job_json(const JobRecord& j) {

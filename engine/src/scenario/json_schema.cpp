@@ -1,9 +1,12 @@
 // valijson behind JsonSchema: its leaf errors turned into pointers and readable messages.
 #include "disph/scenario/json_schema.hpp"
 
-// GCC 12 reports a false -Wrestrict inside std::string when it inlines valijson's string building (GCC bug 105329).
+// GCC 12 reports a false -Wrestrict inside std::string when it inlines valijson's string building (GCC bug 105329),
+// and with -fsanitize=address a false -Wmaybe-uninitialized in std::regex's automaton, which valijson's
+// internal/uri.hpp uses (GCC bug 105616, GCC 12 to 14).
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wrestrict"
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #endif
 #include <valijson/adapters/nlohmann_json_adapter.hpp>
 #include <valijson/schema.hpp>
@@ -11,7 +14,6 @@
 #include <valijson/validation_results.hpp>
 #include <valijson/validator.hpp>
 
-#include <regex>
 #include <string_view>
 #include <vector>
 
@@ -58,19 +60,33 @@ std::string quoted_key(const std::string& message) {
 
 bool starts_with(const std::string& s, std::string_view prefix) { return s.rfind(prefix, 0) == 0; }
 
-// valijson prints limits with std::to_string ("1.000000"): drop the trailing zeros.
+bool is_digit(char c) { return c >= '0' && c <= '9'; }
+
+// valijson prints limits with std::to_string ("1.000000"): drop the trailing zeros of every decimal number.
 std::string tidy_numbers(const std::string& message) {
-    static const std::regex fixed(R"(\d+\.\d+)");
     std::string out;
-    std::size_t last = 0;
-    for (auto it = std::sregex_iterator(message.begin(), message.end(), fixed); it != std::sregex_iterator(); ++it) {
-        std::string number = it->str();
-        number.erase(number.find_last_not_of('0') + 1);
-        if (number.back() == '.') number.pop_back();
-        out += message.substr(last, static_cast<std::size_t>(it->position()) - last) + number;
-        last = static_cast<std::size_t>(it->position() + it->length());
+    std::size_t i = 0;
+    while (i < message.size()) {
+        if (!is_digit(message[i])) {
+            out += message[i++];
+            continue;
+        }
+        std::size_t end = i;
+        while (end < message.size() && is_digit(message[end])) ++end;
+        if (end + 1 < message.size() && message[end] == '.' && is_digit(message[end + 1])) {
+            std::size_t frac = end + 1;
+            while (frac < message.size() && is_digit(message[frac])) ++frac;
+            std::string number = message.substr(i, frac - i);
+            number.erase(number.find_last_not_of('0') + 1);
+            if (number.back() == '.') number.pop_back();
+            out += number;
+            i = frac;
+        } else {
+            out += message.substr(i, end - i);
+            i = end;
+        }
     }
-    return out + message.substr(last);
+    return out;
 }
 
 // At most about 60 characters, without serialising more than that of the value (it may be megabytes).

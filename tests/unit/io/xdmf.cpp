@@ -6,7 +6,6 @@
 #include <catch2/catch.hpp>
 
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 using namespace disph;
@@ -30,9 +29,12 @@ std::size_t count(const std::string& text, const std::string& what) {
 
 std::vector<std::string> time_values(const std::string& xml) {
     std::vector<std::string> values;
-    const std::regex time_re("<Time Value=\"([^\"]+)\"");
-    for (auto it = std::sregex_iterator(xml.begin(), xml.end(), time_re); it != std::sregex_iterator(); ++it)
-        values.push_back((*it)[1]);
+    const std::string open = "<Time Value=\"";
+    for (auto pos = xml.find(open); pos != std::string::npos; pos = xml.find(open, pos + 1)) {
+        const auto first = pos + open.size(), last = xml.find('"', first);
+        if (last == std::string::npos) break;
+        values.push_back(xml.substr(first, last - first));
+    }
     return values;
 }
 
