@@ -47,12 +47,23 @@ void apply_config(Config& c, const nlohmann::json& j) {
         take(*l, "max_queued", c.limits.max_queued);
         take(*l, "max_connections", c.limits.max_connections);
         take(*l, "max_connections_per_client", c.limits.max_connections_per_client);
+        take(*l, "max_requests_per_second_per_client", c.limits.max_requests_per_second_per_client);
+        take(*l, "max_request_burst_per_client", c.limits.max_request_burst_per_client);
     }
     if (const auto t = j.find("timeouts"); t != j.end()) {
         take(*t, "header_seconds", c.timeouts.header_seconds);
         take(*t, "body_seconds", c.timeouts.body_seconds);
         take(*t, "write_seconds", c.timeouts.write_seconds);
         take(*t, "shutdown_grace_seconds", c.timeouts.shutdown_grace_seconds);
+        take(*t, "handler_seconds", c.timeouts.handler_seconds);
+    }
+    if (const auto h = j.find("health"); h != j.end()) {
+        take(*h, "queue_wait_seconds", c.health.queue_wait_seconds);
+        take(*h, "progress_seconds", c.health.progress_seconds);
+    }
+    if (const auto r = j.find("retention"); r != j.end()) {
+        take(*r, "finished_days", c.retention.finished_days);
+        take(*r, "check_seconds", c.retention.check_seconds);
     }
     if (const auto t = j.find("tokens"); t != j.end())
         for (const auto& e : *t)

@@ -2,6 +2,8 @@
 
 #include "disph/scenario/scenario.hpp"
 #include "disph/server/crypto.hpp"
+#include "disph/server/health.hpp"
+#include "disph/server/job_data.hpp"
 #include "disph/server/http_range.hpp"
 #include "disph/server/problem.hpp"
 #include "disph/server/submission.hpp"
@@ -11,7 +13,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
-#include <regex>
+#include <string_view>
 #include <sstream>
 #include <variant>
 
@@ -97,8 +99,14 @@ bool is_job_id(const std::string& s) {
 }
 
 bool is_snapshot_file_name(const std::string& s) {
-    static const std::regex pattern(R"(snapshot_[0-9]{4,9}\.(hdf5|xmf)|snapshots\.xmf)");
-    return std::regex_match(s, pattern);
+    if (s == "snapshots.xmf") return true;
+    const std::string_view prefix = "snapshot_";
+    if (s.compare(0, prefix.size(), prefix) != 0) return false;
+    const std::size_t digits_end = s.find_first_not_of("0123456789", prefix.size());
+    if (digits_end == std::string::npos) return false;
+    const std::size_t digits = digits_end - prefix.size();
+    const std::string extension = s.substr(digits_end);
+    return digits >= 4 && digits <= 9 && (extension == ".hdf5" || extension == ".xmf");
 }
 
 nlohmann::json job_json(const JobRecord& j) {
@@ -124,6 +132,7 @@ nlohmann::json job_json(const JobRecord& j) {
           {"updates_per_second", p.updates_per_second}, {"eta_seconds", p.eta_seconds}}},
         {"particles", {{"fluid", j.n_fluid}, {"wall", j.n_wall}}},
         {"reason", opt(j.reason)},
+        {"data_deleted", opt(j.data_deleted)},
         {"message", j.message},
         {"links",
          {{"self", self}, {"snapshots", self + "/snapshots"}, {"log", self + "/log"}, {"diagnostics", self + "/diagnostics"}}},
@@ -238,10 +247,27 @@ Response retry_job(Context& ctx, const Request& req, const Params& p) {
         case RetryResult::Outcome::not_failed:
             return to_response(problem(409, "job-not-failed", "Only a failed job can be retried",
                                        "job " + res.job.id + " is " + res.job.state));
+        case RetryResult::Outcome::data_deleted:
+            return to_response(problem(409, "job-data-deleted", "The job's data was deleted",
+                                       "job " + res.job.id + " has no snapshots left to resume from"));
         case RetryResult::Outcome::retried: break;
     }
     ctx.job_queued();
     return json_response(202, job_json(res.job));
+}
+
+Response delete_data(Context& ctx, const Request& req, const Params& p) {
+    auto j = find_job(ctx, req, p.at(0));
+    if (auto* r = std::get_if<Response>(&j)) return *r;
+    const DataDeleteResult res = delete_job_data(ctx.config, ctx.store, p.at(0));
+    switch (res.outcome) {
+        case DataDeleteResult::Outcome::missing: return not_found("no job '" + p.at(0) + "'");
+        case DataDeleteResult::Outcome::not_finished:
+            return to_response(problem(409, "job-not-finished", "The job has not finished",
+                                       "job " + res.job.id + " is " + res.job.state + ": cancel it first"));
+        case DataDeleteResult::Outcome::deleted: break;
+    }
+    return json_response(200, job_json(res.job));
 }
 
 Response list_snapshots(Context& ctx, const Request& req, const Params& p) {
@@ -355,34 +381,27 @@ Response get_scenario_schema(Context&, const Request&, const Params&) {
     return r;
 }
 
-// 503 "degraded" when a job worker is gone or the data directory's file system has less than 64 MiB free.
+// 503 "degraded" when a job worker is gone, the disk is nearly full or the queue is stuck (health.hpp).
 Response get_health(Context& ctx, const Request&, const Params&) {
-    constexpr std::uint64_t min_free_bytes = 64ull << 20;
-    const auto counts = ctx.store.count_by_state();
-    std::vector<std::string> problems;
+    const Health h = check_health(ctx);
+    auto opt = [](const auto& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
     nlohmann::json workers = nullptr;
-    if (ctx.workers_alive) {
-        const int alive = ctx.workers_alive();
-        workers = {{"configured", ctx.config.workers}, {"alive", alive}};
-        if (alive < ctx.config.workers) problems.push_back("job workers are down");
-    }
-    std::error_code ec;
-    const auto space = fs::space(ctx.config.data, ec);
-    if (!ec && space.available < min_free_bytes) problems.push_back("the data directory has less than 64 MiB free");
-    return json_response(problems.empty() ? 200 : 503,
-                               {{"status", problems.empty() ? "ok" : "degraded"},
-                                {"problems", problems},
-                                {"version", code_version},
-                                {"workers", workers},
-                                {"disk_free_bytes", ec ? nlohmann::json(nullptr) : nlohmann::json(space.available)},
-                                {"queue", {{"accepted", counts.at("accepted")}, {"running", counts.at("running")}}}});
+    if (h.workers_alive) workers = {{"configured", ctx.config.workers}, {"alive", *h.workers_alive}, {"busy", *h.workers_busy}};
+    return json_response(h.problems.empty() ? 200 : 503,
+                         {{"status", h.problems.empty() ? "ok" : "degraded"},
+                          {"problems", h.problems},
+                          {"version", code_version},
+                          {"workers", workers},
+                          {"disk_free_bytes", opt(h.disk_free_bytes)},
+                          {"queue", {{"accepted", h.jobs.at("accepted")}, {"running", h.jobs.at("running")},
+                                     {"stuck", h.queue_stuck}, {"wait_seconds", opt(h.queue_wait_seconds)},
+                                     {"stalled", h.job_stalled}, {"progress_age_seconds", opt(h.progress_age_seconds)}}}});
 }
 
 Response get_metrics(Context& ctx, const Request&, const Params&) {
     Response r;
     r.set("Content-Type", "text/plain; version=0.0.4; charset=utf-8");
-    r.body = ctx.metrics.render(ctx.store.count_by_state(), ctx.store.count_failed_by_reason(), ctx.open_connections(),
-                                ctx.workers_alive ? ctx.workers_alive() : 0);
+    r.body = ctx.metrics.render(check_health(ctx), ctx.store.count_failed_by_reason(), ctx.open_connections());
     return r;
 }
 

@@ -3,6 +3,7 @@
 #include "disph/server/auth.hpp"
 #include "disph/server/data_lock.hpp"
 #include "disph/server/handlers.hpp"
+#include "disph/server/job_data.hpp"
 #include "disph/server/job_runner.hpp"
 #include "disph/server/metrics.hpp"
 #include "disph/server/store.hpp"
@@ -26,11 +27,12 @@ struct Server::Impl {
     std::unique_ptr<Context> ctx;
     std::unique_ptr<SharedState> shared;
     net::io_context ioc;
-    net::thread_pool blocking{2};
+    net::thread_pool handlers{2};
     tcp::endpoint endpoint;
     std::optional<tcp::acceptor> acceptor;
     net::signal_set signals{ioc, SIGINT, SIGTERM};
     net::steady_timer drain_timer{ioc};
+    net::steady_timer retention_timer{ioc};
     std::chrono::steady_clock::time_point drain_started;
 
     explicit Impl(Config c) : config(std::move(c)), ioc(std::max(1, config.io_threads)) {}
@@ -53,11 +55,31 @@ struct Server::Impl {
         });
     }
 
+    // Every retention.check_seconds, in the handler pool: delete the data of jobs past the retention.
+    void schedule_retention() {
+        if (!(config.retention.finished_days > 0.0)) return;
+        retention_timer.expires_after(std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+            std::chrono::duration<double>(config.retention.check_seconds)));
+        retention_timer.async_wait([this](beast::error_code ec) {
+            if (ec) return;
+            net::post(handlers, [this] {
+                try {
+                    if (const int n = apply_retention(config, *store))
+                        std::cerr << "disphd: retention: deleted the data of " << n << " jobs" << std::endl;
+                } catch (const std::exception& e) {
+                    std::cerr << "disphd: retention: " << e.what() << std::endl;
+                }
+            });
+            schedule_retention();
+        });
+    }
+
     void begin_shutdown() {
         std::cerr << "disphd: shutting down: no new connections, running jobs checkpoint and are requeued" << std::endl;
         shared->draining = true;
         beast::error_code ec;
         acceptor->close(ec);
+        retention_timer.cancel();
         runner->stop();
         shared->close_idle_sessions();
         drain_started = std::chrono::steady_clock::now();
@@ -110,10 +132,11 @@ Server::Server(Config config) : impl_(std::make_unique<Impl>(std::move(config)))
     for (const auto& id : rec.failed) std::cerr << "disphd: job " << id << " was running: failed or dismissed" << std::endl;
     m.runner = std::make_unique<JobRunner>(m.config, m.db_file);
     m.ctx = std::make_unique<Context>(Context{m.config, *m.store, m.metrics, m.auth});
-    m.shared = std::make_unique<SharedState>(*m.ctx, m.blocking);
+    m.shared = std::make_unique<SharedState>(*m.ctx, m.handlers);
     m.ctx->job_queued = [&m] { m.runner->wake(); };
     m.ctx->open_connections = [&m] { return m.shared->open.load(); };
     m.ctx->workers_alive = [&m] { return m.runner->alive(); };
+    m.ctx->workers_busy = [&m] { return m.runner->busy(); };
 }
 
 Server::~Server() = default;
@@ -133,6 +156,7 @@ int Server::run() {
         if (!ec) m.begin_shutdown();
     });
     m.do_accept();
+    m.schedule_retention();
     m.runner->start();
 
     auto serve = [&m] {
@@ -149,7 +173,7 @@ int Server::run() {
     for (int i = 1; i < m.config.io_threads; ++i) io.emplace_back(serve);
     serve();
     for (auto& t : io) t.join();
-    m.blocking.join();
+    m.handlers.join();
     m.runner->stop();
     m.runner->join();
     std::cerr << "disphd: stopped" << std::endl;

@@ -2,16 +2,18 @@
 """Loopback tests of disphd against hostile requests and operator mishaps (standard library only).
 
 usage: disphd_hardening.py DISPHD SOURCE_DIR WORK_DIR GROUP
-GROUP: hostile-json | costly-specs | worker-faults | data-lock | restarts | disk-full | permissions | ownership |
+GROUP: hostile-json | costly-specs | validate-cost | handler-timeout | stuck-queue | job-data | rate-limit | worker-faults | data-lock | restarts | disk-full | permissions | ownership |
        http-protocol | slowloris | kill-cycles
 Each group starts its own server in WORK_DIR/GROUP and prints what it checked.
 """
+import http.client
 import json
 import os
 import random
 import resource
 import signal
 import socket
+import sqlite3
 import stat
 import subprocess
 import threading
@@ -126,6 +128,198 @@ def costly_specs():
 
 
 # ---------------------------------------------------------------------------------------------------
+def peak_rss(proc):
+    with open(f"/proc/{proc.pid}/status") as f:
+        return next(int(line.split()[1]) * 1024 for line in f if line.startswith("VmHWM:"))
+
+
+def validate_cost():
+    """/v1/validate answers from the spec alone: a scene whose initial state takes over a gigabyte to build."""
+    srv = Server(fresh("validate-cost"), "--config", write_config("validate-cost", {"limits": {"max_memory_bytes": 64 << 30}}))
+    _, _, blocker = srv.json("POST", "/v1/jobs", tiny_spec(steps=10**6))   # holds the one worker: nothing else runs
+    srv.wait_state(blocker["id"], ("running",))
+    idle = peak_rss(srv.proc)
+    spec = json.loads(open(os.path.join(SOURCE, "schemas/examples/uniform-pressure-3d.json")).read())
+    spec["regions"][0]["spacing"] = 20       # 125 000 fluid particles; at h = 3 dx about 10 kB each once built
+    spec["numerics"]["h_factor"] = 3.0
+    t0 = time.time()
+    status, _, v = srv.json("POST", "/v1/validate", spec)
+    seconds = time.time() - t0
+    check(status == 200 and v["estimate"]["basis"] == "spec" and v["particles"]["fluid"] == 125_000,
+          f"validate -> {status} from the spec: {v['particles']} particles")
+    check(v["memory_bytes"] > 1e9 and seconds < 2, f"the estimate says {v['memory_bytes'] / 1e9:.2f} GB, answered in {seconds:.2f} s")
+    status, _, job = srv.json("POST", "/v1/jobs", spec)
+    check(status == 201 and job["state"] == "accepted", "the same spec is accepted as a job")
+    grown = peak_rss(srv.proc) - idle
+    check(grown < 50e6, f"the server's peak resident memory grew by {grown / 1e6:.1f} MB over both (a build takes the gigabyte)")
+    srv.json("DELETE", f"/v1/jobs/{job['id']}")
+    check(srv.stop() == 0, "SIGTERM -> exit 0")
+
+
+# ---------------------------------------------------------------------------------------------------
+def handler_timeout():
+    """A handler past timeouts.handler_seconds: 503 and the connection closed; other clients are answered."""
+    srv = Server(fresh("handler-timeout"), "--config", write_config("handler-timeout", {"timeouts": {"handler_seconds": 0.5}}))
+    slow = tiny_spec()
+    region = slow["regions"][0]
+    slow["regions"] = [dict(region, shape={"type": "box", "min": [0, 0], "max": [100, 100]}) for _ in range(20_000)]
+    body = json.dumps(slow).encode()        # 20 000 regions: seconds of schema checks and parsing
+    answer = {}
+
+    def post():
+        t0 = time.time()
+        conn = http.client.HTTPConnection("127.0.0.1", srv.port, timeout=60)
+        conn.request("POST", "/v1/validate", body=body, headers=JS)
+        r = conn.getresponse()
+        answer.update(status=r.status, headers={k.lower(): v for k, v in r.getheaders()}, body=json.loads(r.read()),
+                      seconds=time.time() - t0, closed=r.will_close)
+        conn.close()
+
+    t = threading.Thread(target=post)
+    t.start()
+    time.sleep(0.2)
+    answers = []
+    while t.is_alive():
+        t0 = time.time()
+        answers.append((srv.request("GET", "/healthz")[0], time.time() - t0))
+        time.sleep(0.05)
+    t.join()
+    check(answer["status"] == 503 and answer["body"]["type"] == "/problems/handler-timeout" and answer["closed"]
+          and answer["headers"].get("retry-after") == "5" and 0.4 < answer["seconds"] < 2,
+          f"the slow validate -> {answer['status']} {answer['body'].get('type')} after {answer['seconds']:.2f} s, connection closed")
+    slowest = max(seconds for _, seconds in answers)
+    check(answers and all(status == 200 for status, _ in answers) and slowest < 0.3,
+          f"{len(answers)} /healthz requests answered meanwhile (slowest {slowest * 1000:.0f} ms)")
+    time.sleep(3)                            # the late answer of the slow handler is dropped
+    status, _, job = srv.json("POST", "/v1/jobs", tiny_spec(steps=5))
+    check(status == 201 and srv.wait_state(job["id"], ("successful",))["state"] == "successful", "a job still runs after it")
+    check(srv.stop() == 0, "SIGTERM -> exit 0")
+
+
+# ---------------------------------------------------------------------------------------------------
+def stuck_queue():
+    """/healthz and /metrics report a running job without progress and an accepted job no idle worker takes.
+    Both are made by holding the store's write lock from outside (as a stuck disk or a hung writer would)."""
+    data = fresh("stuck-queue")
+    srv = Server(data, "--config", write_config("stuck-queue", {"health": {"queue_wait_seconds": 2, "progress_seconds": 2}}))
+    db = sqlite3.connect(os.path.join(data, "disphd.db"), isolation_level=None, timeout=30)
+
+    def health():
+        status, _, h = srv.json("GET", "/healthz")
+        _, _, metrics = srv.request("GET", "/metrics")
+        return status, h, metrics.decode()
+
+    _, _, job = srv.json("POST", "/v1/jobs", tiny_spec(steps=10**6))
+    srv.wait_state(job["id"], ("running",))
+    status, h, _ = health()
+    check(status == 200 and h["queue"]["stalled"] is False and h["workers"]["busy"] == 1, "a job running: healthy, 1 worker busy")
+    db.execute("BEGIN IMMEDIATE")           # the worker's next progress write waits (busy timeout 10 s)
+    time.sleep(3.5)
+    status, h, metrics = health()
+    check(status == 503 and h["queue"]["stalled"] and h["queue"]["progress_age_seconds"] >= 2
+          and any("no progress" in p for p in h["problems"]), f"no progress for 3.5 s -> 503: {h['problems']}")
+    check("disph_job_stalled 1" in metrics and "disph_healthy 0" in metrics, "/metrics: disph_job_stalled 1, disph_healthy 0")
+    db.execute("COMMIT")
+    t0 = time.time()
+    while health()[0] != 200 and time.time() - t0 < 10:
+        time.sleep(0.2)
+    status, h, metrics = health()
+    check(status == 200 and "disph_job_stalled 0" in metrics, f"progress again -> 200 after {time.time() - t0:.1f} s")
+    srv.json("DELETE", f"/v1/jobs/{job['id']}")
+    srv.wait_state(job["id"], ("dismissed",))
+
+    _, _, v = srv.json("POST", "/v1/validate", tiny_spec(steps=5))
+    db.execute("BEGIN IMMEDIATE")
+    db.execute("INSERT INTO jobs(id, name, body_hash, spec, state, p_stop_steps, created) VALUES "
+               "('00000000000000aa', 'queued-by-hand', '', ?, 'accepted', 5, strftime('%Y-%m-%dT%H:%M:%SZ', 'now', '-10 seconds'))",
+               (json.dumps(v["scenario"]),))
+    db.execute("COMMIT")
+    db.execute("BEGIN IMMEDIATE")           # the idle worker's next claim waits
+    status, h, metrics = health()
+    check(status == 503 and h["queue"]["stuck"] and h["queue"]["wait_seconds"] >= 2 and h["workers"]["busy"] == 0
+          and any("stuck" in p for p in h["problems"]), f"a job waiting 10 s, the worker idle -> 503: {h['problems']}")
+    check("disph_queue_stuck 1" in metrics, "/metrics: disph_queue_stuck 1")
+    db.execute("COMMIT")
+    check(srv.wait_state("00000000000000aa", ("successful",))["state"] == "successful", "released: the worker runs it")
+    status, h, metrics = health()
+    check(status == 200 and "disph_queue_stuck 0" in metrics and 'disph_jobs_failed' in metrics, "healthy again")
+    db.close()
+    check(srv.stop() == 0, "SIGTERM -> exit 0")
+
+
+# ---------------------------------------------------------------------------------------------------
+def job_data():
+    """DELETE /v1/jobs/ID/data by the owner, and the retention: the directory goes, the metadata stays."""
+    data = fresh("job-data")
+    os.makedirs(data)
+
+    def token(name):
+        out = subprocess.run([DISPHD, "token", "add", "--scopes", "submit", "--data", data, "--name", name],
+                             capture_output=True, text=True, check=True)
+        return {"Authorization": "Bearer " + out.stdout.strip()}
+
+    alice, bob = token("alice"), token("bob")
+    config = write_config("job-data", {"retention": {"finished_days": 4 / 86400, "check_seconds": 0.5}})
+    srv = Server(data, "--config", config)
+    _, _, long = srv.json("POST", "/v1/jobs", tiny_spec(steps=10**6, name="long"), alice)
+    srv.wait_state(long["id"], ("running",), headers=alice)
+    status, _, p = srv.json("DELETE", f"/v1/jobs/{long['id']}/data", None, alice)
+    check(status == 409 and p["type"] == "/problems/job-not-finished", "a running job's data -> 409 job-not-finished")
+    srv.json("DELETE", f"/v1/jobs/{long['id']}", None, alice)
+    srv.wait_state(long["id"], ("dismissed",), headers=alice)
+    _, _, done = srv.json("POST", "/v1/jobs", tiny_spec(steps=5, interval=0.0, name="done"), alice)
+    srv.wait_state(done["id"], ("successful",), headers=alice)
+    jobdir = os.path.join(data, "jobs", done["id"])
+    check(os.path.isdir(jobdir), "a finished job has its directory")
+    status, _, _ = srv.json("DELETE", f"/v1/jobs/{done['id']}/data", None, bob)
+    check(status == 404 and os.path.isdir(jobdir), "another token's DELETE …/data -> 404, nothing deleted")
+    status, _, j = srv.json("DELETE", f"/v1/jobs/{done['id']}/data", None, alice)
+    check(status == 200 and j["data_deleted"] and j["state"] == "successful" and not os.path.exists(jobdir),
+          f"the owner's DELETE …/data -> 200, directory gone, state kept, data_deleted {j['data_deleted']}")
+    _, _, lst = srv.json("GET", f"/v1/jobs/{done['id']}/snapshots", None, alice)
+    status, _, _ = srv.request("GET", f"/v1/jobs/{done['id']}/snapshots/snapshot_0000.hdf5", None, alice)
+    check(lst["snapshots"] == [] and status == 404, "no snapshots listed or served after it")
+    status, _, again = srv.json("DELETE", f"/v1/jobs/{done['id']}/data", None, alice)
+    check(status == 200 and again["data_deleted"] == j["data_deleted"], "a second DELETE …/data -> 200, same time")
+    longdir = os.path.join(data, "jobs", long["id"])
+    t0 = time.time()
+    while os.path.exists(longdir) and time.time() - t0 < 20:
+        time.sleep(0.2)
+    _, _, j = srv.json("GET", f"/v1/jobs/{long['id']}", None, alice)
+    check(not os.path.exists(longdir) and j["state"] == "dismissed" and j["data_deleted"],
+          f"the retention (4 s) deleted the dismissed job's data {time.time() - t0:.1f} s later")
+    _, _, fresh_job = srv.json("POST", "/v1/jobs", tiny_spec(steps=5, name="fresh"), alice)
+    srv.wait_state(fresh_job["id"], ("successful",), headers=alice)
+    check(os.path.isdir(os.path.join(data, "jobs", fresh_job["id"])), "a job finished just now keeps its data")
+    check(srv.stop() == 0, "SIGTERM -> exit 0")
+
+
+# ---------------------------------------------------------------------------------------------------
+def rate_limit():
+    """A client past its request rate gets 429 with Retry-After; another client address is not slowed."""
+    srv = Server(fresh("rate-limit"), "--config", write_config("rate-limit", {"limits": {
+        "max_requests_per_second_per_client": 5, "max_request_burst_per_client": 10}}))
+
+    def get(source):
+        conn = http.client.HTTPConnection("127.0.0.1", srv.port, timeout=10, source_address=(source, 0))
+        conn.request("GET", "/v1/jobs")
+        r = conn.getresponse()
+        answer = (r.status, r.getheader("Retry-After"), json.loads(r.read()))
+        conn.close()
+        return answer
+
+    answers = [get("127.0.0.1") for _ in range(30)]
+    ok = sum(1 for a in answers if a[0] == 200)
+    limited = [a for a in answers if a[0] == 429]
+    check(10 <= ok <= 13 and len(limited) == 30 - ok, f"30 requests at once: {ok} answered, {len(limited)} refused (burst 10, 5/s)")
+    check(all(a[2]["type"] == "/problems/rate-limited" and int(a[1]) >= 1 for a in limited), "each refusal: 429 rate-limited, Retry-After >= 1")
+    check(all(get("127.0.0.2")[0] == 200 for _ in range(5)), "another client address is answered meanwhile")
+    time.sleep(1.2)
+    check(get("127.0.0.1")[0] == 200, "after Retry-After the client is answered again")
+    check(srv.stop() == 0, "SIGTERM -> exit 0")
+
+
+# ---------------------------------------------------------------------------------------------------
 def worker_faults():
     data = fresh("worker-faults")
     srv = Server(data)
@@ -142,7 +336,7 @@ def worker_faults():
     check(srv.wait_state(b["id"], ("failed", "successful"), timeout=30)["state"] == "successful",
           "the worker survived: the next job runs once the directory is back")
     status, _, health = srv.json("GET", "/healthz")
-    check(status == 200 and health["workers"] == {"configured": 1, "alive": 1}, f"/healthz: workers {health.get('workers')}")
+    check(status == 200 and health["workers"]["configured"] == health["workers"]["alive"] == 1, f"/healthz: workers {health.get('workers')}")
     metrics = srv.request("GET", "/metrics")[2].decode()
     check('disph_jobs_failed{reason="io-error"} 1' in metrics and "disph_workers_alive 1" in metrics,
           "/metrics: failures by reason, workers alive")
@@ -431,6 +625,6 @@ def kill_cycles():
     check(srv.stop() == 0, "SIGTERM -> exit 0")
 
 
-run({"hostile-json": hostile_json, "costly-specs": costly_specs, "worker-faults": worker_faults, "data-lock": data_lock,
-     "restarts": restarts, "disk-full": disk_full, "permissions": permissions, "ownership": ownership,
+run({"hostile-json": hostile_json, "costly-specs": costly_specs, "validate-cost": validate_cost, "handler-timeout": handler_timeout, "stuck-queue": stuck_queue, "job-data": job_data, "rate-limit": rate_limit,
+     "worker-faults": worker_faults, "data-lock": data_lock, "restarts": restarts, "disk-full": disk_full, "permissions": permissions, "ownership": ownership,
      "http-protocol": http_protocol, "slowloris": slowloris, "kill-cycles": kill_cycles})

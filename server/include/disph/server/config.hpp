@@ -19,10 +19,26 @@ struct Limits {
     std::uint64_t max_queued = 1000;
     std::uint64_t max_connections = 256;
     std::uint64_t max_connections_per_client = 64;   // per IP address
+    double max_requests_per_second_per_client = 50;  // per IP address, a token bucket; 0 = no limit
+    double max_request_burst_per_client = 200;       // requests a client may save up
 };
 
 struct Timeouts {
     double header_seconds = 30, body_seconds = 30, write_seconds = 30, shutdown_grace_seconds = 10;
+    // From a complete request to its handler's answer: later, 503 handler-timeout and the connection closes.
+    double handler_seconds = 15;
+};
+
+// When /healthz and /metrics call the queue stuck (seconds).
+struct HealthThresholds {
+    double queue_wait_seconds = 60;   // an accepted job waits this long while a worker is idle
+    double progress_seconds = 600;    // a running job reports no progress for this long
+};
+
+// Deleting the data of finished jobs (docs/server.md, Retention).
+struct Retention {
+    double finished_days = 0;        // 0: keep forever
+    double check_seconds = 3600;     // how often the server looks for expired jobs
 };
 
 struct TokenEntry {
@@ -40,6 +56,8 @@ struct Config {
     int max_attempts = 3;
     Limits limits;
     Timeouts timeouts;
+    HealthThresholds health;
+    Retention retention;
     std::vector<TokenEntry> tokens;
 };
 

@@ -24,6 +24,7 @@ struct Context {
     std::function<void()> job_queued = [] {};                   // wakes a job worker
     std::function<std::uint64_t()> open_connections = [] { return std::uint64_t{0}; };
     std::function<int()> workers_alive = nullptr;              // empty: no worker pool (handler tests)
+    std::function<int()> workers_busy = [] { return 0; };      // workers running a job
 };
 
 using Params = std::vector<std::string>;   // the path segments matched by ":name" in the route
@@ -44,6 +45,7 @@ Response get_snapshot_file(Context& ctx, const Request& req, const Params& p);  
 Response get_log(Context& ctx, const Request& req, const Params& p);
 Response get_diagnostics(Context& ctx, const Request& req, const Params& p);
 Response retry_job(Context& ctx, const Request& req, const Params& p);
+Response delete_data(Context& ctx, const Request& req, const Params& p);   // a finished job's directory
 Response post_validate(Context& ctx, const Request& req, const Params& p);
 Response get_scenario_schema(Context& ctx, const Request& req, const Params& p);
 Response get_health(Context& ctx, const Request& req, const Params& p);
