@@ -102,6 +102,16 @@ std::uint64_t digest(const disph::Particles<3>& p) {
     return hash;
 }
 
+// One line per component, "memory <bytes per particle> <component>", then the total.
+void print_memory_usage(const disph::MemoryUsage& usage, std::size_t n) {
+    std::size_t total = 0;
+    for (const auto& item : usage) {
+        std::printf("memory %8.1f %s\n", static_cast<double>(item.bytes) / static_cast<double>(n), item.component.c_str());
+        total += item.bytes;
+    }
+    std::printf("memory %8.1f total\n", static_cast<double>(total) / static_cast<double>(n));
+}
+
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 double cpu_seconds() {
@@ -139,6 +149,7 @@ int main(int argc, char** argv) {
     bool header = false;
     bool show_digest = false;
     bool best = false;
+    bool memory = false;
     CLI::App app{"disph throughput: particle updates per second of the stepping loop, one line per thread count"};
     app.add_option("--scheme", c.scheme, "ssph, disph-iterative, disph-smoothed, disph-raw")->capture_default_str();
     app.add_option("--kernel", c.kernel, "cubic-spline, wendland-c2, wendland-c4, wendland-c6")->capture_default_str();
@@ -153,6 +164,7 @@ int main(int argc, char** argv) {
     app.add_flag("--no-viscosity{false}", c.viscosity, "switch artificial viscosity off");
     app.add_flag("--best", best, "report the fastest repeat instead of the median (for A/B comparisons on a busy machine)");
     app.add_flag("--digest", show_digest, "append a hash of the final particle state (x, v, T, rho, P, Y, h)");
+    app.add_flag("--memory", memory, "append the heap bytes per particle held by each component after the run");
     app.add_flag("--header", header, "print the column names first");
     CLI11_PARSE(app, argc, argv);
 
@@ -198,6 +210,7 @@ int main(int argc, char** argv) {
                     updates / nt, static_cast<double>(n) * steps / cpu[med], rss / static_cast<double>(n), list_s,
                     100.0 * cpu[med] / (wall[med] * nt), load);
         if (show_digest) std::printf("digest %016llx\n", static_cast<unsigned long long>(digest(sim.particles())));
+        if (memory) print_memory_usage(sim.memory_usage(), n);
         std::fflush(stdout);
     }
     return 0;

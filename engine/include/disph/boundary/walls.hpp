@@ -13,6 +13,7 @@
 #pragma once
 
 #include "disph/core/box.hpp"
+#include "disph/core/memory.hpp"
 #include "disph/core/particles.hpp"
 #include "disph/scenario/scenario.hpp"
 
@@ -45,6 +46,10 @@ struct WallSet {
     }
     std::size_t size() const { return marker.size(); }
     bool empty() const { return marker.empty(); }
+    std::size_t heap_bytes() const {
+        return capacity_bytes_of(marker, mirror_offset, normal_axis, wall_velocity, no_slip, isothermal,
+                                 wall_temperature, pressure_increment, marker_offsets, marker_neighbors);
+    }
 };
 
 // Appends wall particles for every wall side of the scenario to p (after its fluid particles).

@@ -1,6 +1,7 @@
 // Structure-of-arrays particle storage: fluid particles first, then wall particles (SI units).
 #pragma once
 
+#include "disph/core/memory.hpp"
 #include "disph/core/vec.hpp"
 
 #include <cstddef>
@@ -52,8 +53,20 @@ struct Particles {
     // Volume element ΔV = x_i / y_i of the scheme in use is kept by the caller; ΔV = m/ρ here.
     double volume(std::size_t i) const { return m[i] / rho[i]; }
 
-    std::vector<std::vector<double>*> scalar_fields() {
-        return {&m, &h, &rho, &P, &pbar, &Y, &T, &u, &cs, &gamma_th, &c_V, &dTdt, &drhodt, &divv, &curlv, &vsig, &balsara};
+    std::vector<std::vector<double>*> scalar_fields() { return scalar_fields_of(*this); }
+    std::vector<const std::vector<double>*> scalar_fields() const { return scalar_fields_of(*this); }
+
+    std::size_t heap_bytes() const {
+        std::size_t bytes = capacity_bytes_of(x, v, a, material, id);
+        for (const auto* f : scalar_fields()) bytes += capacity_bytes(*f);
+        return bytes;
+    }
+
+  private:
+    template <class Self>
+    static auto scalar_fields_of(Self& s) {
+        return std::vector{&s.m, &s.h, &s.rho, &s.P, &s.pbar, &s.Y, &s.T, &s.u, &s.cs, &s.gamma_th, &s.c_V,
+                           &s.dTdt, &s.drhodt, &s.divv, &s.curlv, &s.vsig, &s.balsara};
     }
 };
 

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "disph/core/box.hpp"
+#include "disph/core/memory.hpp"
 #include "disph/core/particles.hpp"
 #include "disph/core/vec.hpp"
 
@@ -54,6 +55,7 @@ class CellList {
     std::span<const Index> points_in_cell_order() const { return order_; }
     int cells(int k) const { return n_[k]; }
     double cell_width(int k) const { return width_[k]; }
+    std::size_t heap_bytes() const { return capacity_bytes_of(cell_start_, order_, xs_, cell_of_); }
 
   private:
     // Per axis, the cells to visit around a query and the shift added to (p - x_j) for each.
@@ -112,6 +114,12 @@ class NeighborList {
     std::span<const Index> indices() const { return indices_; }
     std::size_t max_neighbors() const { return max_neighbors_; }
     const CellList<Dim>& cell_list() const { return cells_; }
+    // The lists themselves, the cell list with the cutoffs that builds them, and the per-thread buffers.
+    MemoryUsage memory_usage() const {
+        return {{"neighbour lists", capacity_bytes_of(offsets_, indices_)},
+                {"cell list", cells_.heap_bytes() + capacity_bytes(cut2_)},
+                {"list build buffers", capacity_bytes_of(thread_lists_, thread_scratch_)}};
+    }
 
   private:
     CellList<Dim> cells_;

@@ -4,6 +4,7 @@
 #include "disph/boundary/wall_guard.hpp"
 #include "disph/boundary/walls.hpp"
 #include "disph/core/box.hpp"
+#include "disph/core/memory.hpp"
 #include "disph/core/particles.hpp"
 #include "disph/hydro/pair_view.hpp"
 #include "disph/integrate/timestep.hpp"
@@ -71,6 +72,8 @@ class Simulation {
     const WallSet<Dim>& walls() const { return walls_; }
     const std::vector<Material>& materials() const { return materials_; }
     std::size_t neighbor_pairs() const { return neighbors_.total_pairs(); }
+    // Heap bytes held by component, from the containers' capacities (docs/performance.md, "Memory per particle").
+    MemoryUsage memory_usage() const;
     Diagnostics diagnostics() const;
 
   private:
