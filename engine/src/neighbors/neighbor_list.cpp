@@ -6,7 +6,6 @@
 #include <array>
 #include <cstdint>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <stdexcept>
 
@@ -69,6 +68,14 @@ class RadixSort {
     int passes_ = 1;
     int digit_ = 1;
 };
+
+// Gives v room for n elements without the geometric growth of resize, which could double the capacity of a
+// list that grew by one pair; the old storage is released first, so it is never held twice.
+void reserve_exactly(std::vector<Index>& v, std::size_t n) {
+    if (n <= v.capacity()) return;
+    std::vector<Index>().swap(v);
+    v.reserve(n);
+}
 
 }  // namespace
 
@@ -194,71 +201,63 @@ void NeighborList<Dim>::build(const Box<Dim>& box, const std::vector<Vec<Dim>>& 
         cut2_[s] = c * c;
     }
 
-    // Each block of queries is listed by one thread into its staging buffer; the CSR arrays are
-    // then assembled block by block, so the result does not depend on the schedule.
+    // Two passes over the same candidates: the first counts every list, the second writes it sorted straight
+    // into its place in the CSR arrays, so no second copy of the lists is ever held. Both passes make the same
+    // comparisons, and the result does not depend on the schedule.
     constexpr std::size_t block = 256;
     const std::size_t n_blocks = (n_query + block - 1) / block;
-    std::vector<int> block_thread(n_blocks);
-    std::vector<std::size_t> block_pos(n_blocks);
-    thread_lists_.resize(static_cast<std::size_t>(max_threads()));
-    thread_scratch_.resize(thread_lists_.size());
+    thread_scratch_.resize(static_cast<std::size_t>(max_threads()));
     const RadixSort sort(np);
-    for (auto& l : thread_lists_) l.clear();
     offsets_.assign(n_query + 1, 0);
 
 #pragma omp parallel if (parallel::split_heavy(n_query))
     {
-        const int tid = thread_id();
-        std::vector<Index>& buf = thread_lists_[static_cast<std::size_t>(tid)];
-        std::vector<Index>& scratch = thread_scratch_[static_cast<std::size_t>(tid)];
+        std::vector<Index>& scratch = thread_scratch_[static_cast<std::size_t>(thread_id())];
         if (scratch.size() < 2 * cells_.max_candidates()) scratch.resize(2 * cells_.max_candidates());
         Index* const cand = scratch.data();
         Index* const sort_tmp = cand + cells_.max_candidates();
+        // Writes to cand every point j (i itself included) with |x_i - x_j| < scale max(h_i, h_j); returns how many.
+        // Branch-free append: about one candidate in four is a neighbour, in no predictable pattern.
+        const auto gather = [&](std::size_t i) {
+            const double c_i = scale * h[i];
+            const double cut2_i = c_i * c_i;
+            std::size_t found = 0;
+            cells_.for_each_candidate(x[i], [&, cut2_i](std::size_t s, double r2) {
+                cand[found] = order[s];
+                found += static_cast<std::size_t>(r2 < std::max(cut2_i, cut2_[s]));
+            });
+            return found;
+        };
 #pragma omp for schedule(dynamic, 1)
         for (std::size_t b = 0; b < n_blocks; ++b) {
-            block_thread[b] = tid;
-            block_pos[b] = buf.size();
-            const std::size_t i_end = std::min(n_query, (b + 1) * block);
-            for (std::size_t i = b * block; i < i_end; ++i) {
-                const Index self = static_cast<Index>(i);
-                const double c_i = scale * h[i];
-                const double cut2_i = c_i * c_i;
-                std::size_t found = 0;
-                // Branch-free append: about one candidate in four is a neighbour, in no predictable pattern.
-                // The particle itself (r2 = 0) is taken out once, after sorting, not tested per candidate.
-                cells_.for_each_candidate(x[i], [&, cut2_i](std::size_t s, double r2) {
-                    cand[found] = order[s];
-                    found += static_cast<std::size_t>(r2 < std::max(cut2_i, cut2_[s]));
-                });
-                Index* const sorted = sort(cand, sort_tmp, found);
-                Index* const end = sorted + found;
-                Index* const me = std::lower_bound(sorted, end, self);
-                buf.insert(buf.end(), sorted, me);
-                if (me != end && *me == self) {
-                    buf.insert(buf.end(), me + 1, end);
-                    --found;
-                } else {
-                    buf.insert(buf.end(), me, end);
-                }
-                offsets_[i + 1] = found;
+            for (std::size_t i = b * block; i < std::min(n_query, (b + 1) * block); ++i) {
+                const std::size_t found = gather(i);
+                const bool self = std::find(cand, cand + found, static_cast<Index>(i)) != cand + found;
+                offsets_[i + 1] = found - static_cast<std::size_t>(self);
             }
         }
-    }
-
-    max_neighbors_ = 0;
-    for (std::size_t i = 0; i < n_query; ++i) {
-        max_neighbors_ = std::max(max_neighbors_, offsets_[i + 1]);
-        offsets_[i + 1] += offsets_[i];
-    }
-    indices_.resize(offsets_[n_query]);
-
-#pragma omp parallel for schedule(dynamic, 16) if (parallel::split_light(n_query))
-    for (std::size_t b = 0; b < n_blocks; ++b) {
-        const std::size_t i0 = b * block, i1 = std::min(n_query, (b + 1) * block);
-        const std::size_t len = offsets_[i1] - offsets_[i0];
-        if (len == 0) continue;
-        const Index* src = thread_lists_[static_cast<std::size_t>(block_thread[b])].data() + block_pos[b];
-        std::memcpy(indices_.data() + offsets_[i0], src, len * sizeof(Index));
+#pragma omp single
+        {
+            max_neighbors_ = 0;
+            for (std::size_t i = 0; i < n_query; ++i) {
+                max_neighbors_ = std::max(max_neighbors_, offsets_[i + 1]);
+                offsets_[i + 1] += offsets_[i];
+            }
+            reserve_exactly(indices_, offsets_[n_query]);
+            indices_.resize(offsets_[n_query]);
+        }
+#pragma omp for schedule(dynamic, 1)
+        for (std::size_t b = 0; b < n_blocks; ++b) {
+            for (std::size_t i = b * block; i < std::min(n_query, (b + 1) * block); ++i) {
+                const std::size_t found = gather(i);
+                // The particle itself (r2 = 0) is taken out once, after sorting, not tested per candidate.
+                Index* const sorted = sort(cand, sort_tmp, found);
+                Index* const end = sorted + found;
+                Index* const me = std::lower_bound(sorted, end, static_cast<Index>(i));
+                Index* const out = std::copy(sorted, me, indices_.data() + offsets_[i]);
+                std::copy(me != end && *me == static_cast<Index>(i) ? me + 1 : me, end, out);
+            }
+        }
     }
 }
 

@@ -253,7 +253,7 @@ TEST_CASE("NeighborList is bitwise identical at 1 and 2 threads and after rebuil
     CHECK(std::equal(o1.begin(), o1.end(), o2.begin(), o2.end()));
     CHECK(std::equal(i1.begin(), i1.end(), i2.begin(), i2.end()));
 
-    // A rebuild of a used list, after its staging has seen other data, gives the same lists.
+    // A rebuild of a list that held other lists before gives the same lists.
     auto y = random_points<3>(5000, box.lo, box.hi, rng);
     std::vector<double> hy(y.size(), 0.05);
     two.build(box, y, hy, y.size(), 2.0);

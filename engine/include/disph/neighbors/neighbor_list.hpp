@@ -95,8 +95,8 @@ class CellList {
 //
 // Lists are stored as CSR (offsets + indices) and each is sorted by ascending j, so the result
 // depends only on the positions and h, never on the number of threads or the build history.
-// Each thread stages its lists before they are copied into place; the staging keeps its capacity
-// between builds, so a rebuild allocates nothing but costs a second copy of the indices in memory.
+// A build counts the lists, then writes them in place: the indices are held once, in exactly the
+// capacity the largest build needed.
 template <int Dim>
 class NeighborList {
   public:
@@ -114,11 +114,11 @@ class NeighborList {
     std::span<const Index> indices() const { return indices_; }
     std::size_t max_neighbors() const { return max_neighbors_; }
     const CellList<Dim>& cell_list() const { return cells_; }
-    // The lists themselves, the cell list with the cutoffs that builds them, and the per-thread buffers.
+    // The lists themselves, the cell list with the cutoffs that builds them, and the per-thread candidate buffers.
     MemoryUsage memory_usage() const {
         return {{"neighbour lists", capacity_bytes_of(offsets_, indices_)},
                 {"cell list", cells_.heap_bytes() + capacity_bytes(cut2_)},
-                {"list build buffers", capacity_bytes_of(thread_lists_, thread_scratch_)}};
+                {"list build buffers", capacity_bytes(thread_scratch_)}};
     }
 
   private:
@@ -126,7 +126,6 @@ class NeighborList {
     std::vector<double> cut2_;             // (scale h_j)^2 in cell-list slot order
     std::vector<std::size_t> offsets_;     // n_query + 1 entries
     std::vector<Index> indices_;
-    std::vector<std::vector<Index>> thread_lists_;  // per-thread staging, kept to reuse its capacity
     std::vector<std::vector<Index>> thread_scratch_;  // per-thread candidates of one query
     std::size_t max_neighbors_ = 0;
 };
