@@ -39,7 +39,7 @@ struct Case {
     double velocity = 0.0;      // amplitude of an optional shear + compression flow [m/s]
     bool viscosity = true;      // artificial viscosity
     std::string smoothing_length;  // adaptive or fixed; empty: the engine's default
-    double skin = -1.0;            // Verlet skin; < 0: the engine's default
+    double skin = -1.0;            // largest Verlet skin; < 0: the engine's default
 };
 
 // 40 GPa, 3500 K liquid iron (rho = 8377 kg/m^3, c_s = 5765 m/s), periodic on every axis, no walls.
@@ -160,7 +160,7 @@ int main(int argc, char** argv) {
     app.add_option("--repeats", repeats, "timed repeats; the median is reported")->capture_default_str()->check(CLI::PositiveNumber);
     app.add_option("--velocity", c.velocity, "amplitude of a smooth shear + compression flow [m/s] (0: at rest)")->capture_default_str();
     app.add_option("--smoothing-length", c.smoothing_length, "adaptive or fixed (default: the engine's)");
-    app.add_option("--skin", c.skin, "Verlet skin of the neighbour lists (default: the engine's)");
+    app.add_option("--skin", c.skin, "largest Verlet skin of the neighbour lists (default: the engine's)");
     app.add_flag("--no-viscosity{false}", c.viscosity, "switch artificial viscosity off");
     app.add_flag("--best", best, "report the fastest repeat instead of the median (for A/B comparisons on a busy machine)");
     app.add_flag("--digest", show_digest, "append a hash of the final particle state (x, v, T, rho, P, Y, h)");
@@ -195,7 +195,7 @@ int main(int argc, char** argv) {
         // A rebuild of the list the stepping uses (with its skin); the first build also pays page faults.
         disph::NeighborList<3> nl;
         const auto& p = sim.particles();
-        const double list_scale = disph::kernels::WendlandC2<3>::support_factor * (1.0 + sc.numerics.neighbor_skin);
+        const double list_scale = disph::kernels::WendlandC2<3>::support_factor * (1.0 + sim.neighbor_skin());
         nl.build(sim.box(), p.x, p.h, p.n_fluid, list_scale);
         const auto t_list = Clock::now();
         nl.build(sim.box(), p.x, p.h, p.n_fluid, list_scale);

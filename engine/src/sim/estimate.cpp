@@ -1,6 +1,8 @@
 // Predicting a run before it runs: the scene is built and evaluated once, the cost model does the rest.
 #include "disph/sim/estimate.hpp"
 
+#include "disph/kernels/kernel.hpp"
+#include "disph/neighbors/neighbor_list.hpp"
 #include "disph/parallel/thread_count.hpp"
 #include "disph/scenario/lattice.hpp"
 #include "disph/sim/cost_model_text.hpp"
@@ -38,7 +40,11 @@ Estimate estimate_in(const Scenario& sc) {
     const double n = static_cast<double>(std::max<std::size_t>(p.n_fluid, 1));
     e.features.dimension = Dim;
     e.features.fluid = n;
-    e.features.neighbors = static_cast<double>(sim.neighbor_pairs()) / n;
+    // The model counts the pairs of a list with the scenario's skin (docs/cost-model.md), the largest a run takes.
+    NeighborList<Dim> fitted_list;
+    fitted_list.build(sim.box(), p.x, p.h, p.n_fluid,
+                      kernels::CubicSpline<Dim>::support_factor * (1.0 + sc.numerics.neighbor_skin));
+    e.features.neighbors = static_cast<double>(fitted_list.total_pairs()) / n;
     e.features.wall_ratio = static_cast<double>(e.n_wall) / n;
     e.features.viscosity = sc.physics.viscosity;
     e.features.conduction = sc.physics.conduction;

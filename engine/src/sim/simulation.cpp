@@ -7,6 +7,7 @@
 #include "disph/kernels/kernel.hpp"
 #include "disph/parallel/loops.hpp"
 #include "disph/sim/parallel_error.hpp"
+#include "disph/sim/verlet_skin.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -170,10 +171,10 @@ template <int Dim>
 void Simulation<Dim>::update_neighbors() {
     // The lists hold every pair within (1+skin)·2·max(h_i, h_j) of the build. A pair is still covered
     // while each particle keeps h_i + d_max <= (1+skin) h_i(build), d_max the largest displacement since.
-    const double skin = sc_.numerics.neighbor_skin;
-    const double scale = kernels::CubicSpline<Dim>::support_factor * (1.0 + skin);
+    // The skin of the next build follows from how fast this one was used up (sim/verlet_skin.hpp).
     const auto n = static_cast<Index>(p_.n_fluid);
     bool rebuild = x_at_build_.size() != p_.n_fluid;
+    double used = 0.0;  // max_i (h_i + d_max) / h_i(build) - 1
     if (!rebuild) {
         double moved2 = 0.0;
         int outgrown = 0;
@@ -183,24 +184,30 @@ void Simulation<Dim>::update_neighbors() {
         for (Index i = 0; i < n; ++i) moved2 = std::max(moved2, norm2(box_.separation(p_.x[i], x_at_build_[i])));
 #pragma omp single
         max_displacement_ = std::sqrt(moved2);
-#pragma omp for reduction(max : outgrown) schedule(dynamic, parallel::light_chunk)
-        for (Index i = 0; i < n; ++i)
-            if (p_.h[i] + max_displacement_ > (1.0 + skin) * h_at_build_[i]) outgrown = 1;
+#pragma omp for reduction(max : outgrown, used) schedule(dynamic, parallel::light_chunk)
+        for (Index i = 0; i < n; ++i) {
+            if (p_.h[i] + max_displacement_ > (1.0 + skin_) * h_at_build_[i]) outgrown = 1;
+            used = std::max(used, (p_.h[i] + max_displacement_) / h_at_build_[i] - 1.0);
+        }
         }
         rebuild = outgrown != 0;
     }
     if (!rebuild) return;
+    const double max_skin = sc_.numerics.neighbor_skin;
+    skin_ = x_at_build_.size() != p_.n_fluid ? VerletSkin::first(max_skin)
+                                              : VerletSkin::next(used, steps_since_build_, max_skin);
+    const double scale = kernels::CubicSpline<Dim>::support_factor * (1.0 + skin_);
     neighbors_.build(box_, p_.x, p_.h, p_.n_fluid, scale);
     build_marker_neighbors(walls_, box_, p_, scale);
     x_at_build_.assign(p_.x.begin(), p_.x.begin() + n);
     h_at_build_.assign(p_.h.begin(), p_.h.begin() + n);
     max_displacement_ = 0.0;
+    steps_since_build_ = 0;
 }
 
 template <int Dim>
 void Simulation<Dim>::update_smoothing_lengths() {
     const double target = std::pow(2.0 * sc_.numerics.h_factor, Dim);
-    const double skin = sc_.numerics.neighbor_skin;
     const auto n = static_cast<Index>(p_.n_fluid);
     constexpr int max_newton = 8;
     constexpr double max_change = 1.2;  // per Newton step
@@ -215,7 +222,7 @@ void Simulation<Dim>::update_smoothing_lengths() {
                 const hydro::NumberDensity nd =
                     hydro::number_density<Dim, Kernel>(p_.x[i], p_.h[i], neighbors_.of(i), p_.x.data(), box_);
                 double h = hydro::newton_smoothing_length<Dim>(p_.h[i], nd, target, max_change);
-                const double h_list = (1.0 + skin) * h_at_build_[i] - max_displacement_;  // what the list covers
+                const double h_list = (1.0 + skin_) * h_at_build_[i] - max_displacement_;  // what the list covers
                 if (h > h_list) {
                     h = h_list;
                     clamped = 1;
@@ -585,6 +592,7 @@ void Simulation<Dim>::advance(const TimeStep& ts) {
         p_.rho[i] += p_.drhodt[i] * dt;
         p_.v[i] = v_half_[i] + p_.a[i] * (0.5 * dt);
     }
+    ++steps_since_build_;
     const double rate_old = thermal_rate_;
     evaluate();
     // The trapezoid rule of the T update below (the first step after a restart has only the new rate).

@@ -128,7 +128,7 @@ struct NumericsSpec {
     double iteration_tolerance = 1e-6;     // disph-iterative: relative change of p between iterations
     int iteration_max = 200;               // the map contracts by only ≈ 1 − P/K_T per iteration (docs/physics.md)
     double pressure_floor = 0.0;           // DISPH needs p > 0: pressures are clamped to at least this [Pa]
-    double neighbor_skin = 0.1;            // Verlet skin as a fraction of the support radius
+    double neighbor_skin = 0.1;            // largest Verlet skin, a fraction of the support radius (sim/verlet_skin.hpp)
 };
 
 struct OutputSpec {

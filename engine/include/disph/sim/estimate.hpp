@@ -15,7 +15,7 @@ namespace disph {
 struct CostFeatures {
     int dimension = 2;
     double fluid = 1.0;            // fluid particles: a step's fixed cost (diagnostics, reductions) is shared by them
-    double neighbors = 0.0;        // neighbour-list pairs per fluid particle (with the Verlet skin)
+    double neighbors = 0.0;        // neighbour-list pairs per fluid particle with the largest Verlet skin
     double wall_ratio = 0.0;       // wall particles per fluid particle
     bool viscosity = false, conduction = false, artificial_viscosity = false;
     bool adaptive_h = false;       // Newton iterations on h each step

@@ -72,6 +72,7 @@ class Simulation {
     const WallSet<Dim>& walls() const { return walls_; }
     const std::vector<Material>& materials() const { return materials_; }
     std::size_t neighbor_pairs() const { return neighbors_.total_pairs(); }
+    double neighbor_skin() const { return skin_; }  // of the current lists
     // Heap bytes held by component, from the containers' capacities (docs/performance.md, "Memory per particle").
     MemoryUsage memory_usage() const;
     Diagnostics diagnostics() const;
@@ -115,6 +116,8 @@ class Simulation {
     std::vector<Vec<Dim>> x_at_build_;
     std::vector<double> h_at_build_;
     double max_displacement_ = 0.0;   // since the last neighbour-list build
+    double skin_ = 0.0;               // Verlet skin of the current lists (sim/verlet_skin.hpp)
+    std::uint64_t steps_since_build_ = 0;
     Vec<Dim> gravity_{};
     bool disph_ = true;
     double time_ = 0.0;
