@@ -9,7 +9,7 @@ MemoryUsage Simulation<Dim>::memory_usage() const {
     for (const MemoryItem& item : neighbors_.memory_usage()) usage.push_back(item);
     usage.push_back({"list rebuild check", capacity_bytes_of(x_at_build_, h_at_build_)});
     usage.push_back({"step scratch",
-                     capacity_bytes_of(y_, div_sum_, curl_sum_, p_over_y2_, av_heating_, p_iter_, gradh_, v_half_,
+                     capacity_bytes_of(y_, p_over_y2_, av_heating_, p_iter_, gradh_, v_half_,
                                        T_old_, rho_old_, dTdt_old_, drhodt_old_, eta_, kappa_, transport_heat_,
                                        laplacian_moment_, correction_, displacement_, shift_dv_, shift_drho_,
                                        shift_dT_)});

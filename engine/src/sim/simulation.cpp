@@ -76,11 +76,14 @@ Simulation<Dim>::Simulation(const Scenario& sc, Particles<Dim> particles, bool r
         p_ = std::move(fluid_only);
     }
     const std::size_t n = p_.size();
-    for (auto* v : {&y_, &div_sum_, &curl_sum_, &p_over_y2_, &av_heating_, &p_iter_, &gradh_}) v->assign(n, 0.0);
+    for (auto* v : {&y_, &p_over_y2_, &av_heating_, &gradh_}) v->assign(n, 0.0);
+    if (sc_.numerics.scheme == Scheme::disph_iterative) p_iter_.assign(n, 0.0);
     v_half_.resize(p_.n_fluid);
     for (auto* v : {&T_old_, &rho_old_, &dTdt_old_, &drhodt_old_}) v->resize(p_.n_fluid);
-    transport_heat_.assign(p_.n_fluid, 0.0);
-    laplacian_moment_.assign(p_.n_fluid, 1.0);
+    if (transports()) {
+        transport_heat_.assign(p_.n_fluid, 0.0);
+        laplacian_moment_.assign(p_.n_fluid, 1.0);
+    }
     if (sc_.numerics.gradient_correction) correction_.assign(p_.n_fluid * Dim * Dim, 0.0);
     if (sc_.numerics.shifting) {
         displacement_.resize(p_.n_fluid);
@@ -88,12 +91,14 @@ Simulation<Dim>::Simulation(const Scenario& sc, Particles<Dim> particles, bool r
         shift_drho_.resize(p_.n_fluid);
         shift_dT_.resize(p_.n_fluid);
     }
-    eta_.resize(p_.n_fluid);
-    kappa_.resize(p_.n_fluid);
-    for (std::size_t i = 0; i < p_.n_fluid; ++i) {
-        const Material& mat = materials_[static_cast<std::size_t>(p_.material[i])];
-        eta_[i] = mat.viscosity;
-        kappa_[i] = mat.conductivity;
+    if (transports()) {
+        eta_.resize(p_.n_fluid);
+        kappa_.resize(p_.n_fluid);
+        for (std::size_t i = 0; i < p_.n_fluid; ++i) {
+            const Material& mat = materials_[static_cast<std::size_t>(p_.material[i])];
+            eta_[i] = mat.viscosity;
+            kappa_[i] = mat.conductivity;
+        }
     }
     check_walls();
     if (restart) {
@@ -193,9 +198,12 @@ void Simulation<Dim>::update_neighbors() {
         rebuild = outgrown != 0;
     }
     if (!rebuild) return;
+    // With adaptive h the skin also bounds each Newton step of h (update_smoothing_lengths): a smaller one
+    // would clamp them more often and change the converged h, so it stays at its largest there.
     const double max_skin = sc_.numerics.neighbor_skin;
-    skin_ = x_at_build_.size() != p_.n_fluid ? VerletSkin::first(max_skin)
-                                              : VerletSkin::next(used, steps_since_build_, max_skin);
+    if (adaptive_h()) skin_ = max_skin;
+    else if (x_at_build_.size() != p_.n_fluid) skin_ = VerletSkin::first(max_skin);
+    else skin_ = VerletSkin::next(used, steps_since_build_, max_skin);
     const double scale = kernels::CubicSpline<Dim>::support_factor * (1.0 + skin_);
     neighbors_.build(box_, p_.x, p_.h, p_.n_fluid, scale);
     build_marker_neighbors(walls_, box_, p_, scale);
@@ -235,11 +243,12 @@ void Simulation<Dim>::update_smoothing_lengths() {
     }
 }
 
+// The divergence and curl sums go to p_.divv and p_.curlv, which the scheme then turns into ∇·v and |∇×v| in place.
 template <int Dim>
 void Simulation<Dim>::smooth(hydro::Weight weight) {
     kernels::with_kernel<Dim>(sc_.numerics.kernel, [&](auto K) {
         hydro::density_pass<Dim, decltype(K)>(p_, neighbors_, box_, weight, adaptive_h(),
-                                              {&y_, &div_sum_, &curl_sum_, &gradh_});
+                                              {&y_, &p_.divv, &p_.curlv, &gradh_});
     });
 }
 
@@ -266,7 +275,7 @@ void Simulation<Dim>::ssph_density() {
             p_.pbar[i] = y_[i];
             eos_at(i);
             p_.Y[i] = p_.P[i] * p_.m[i] / p_.rho[i];
-            p_.divv[i] = -div_sum_[i] / y_[i];
+            p_.divv[i] = -p_.divv[i] / y_[i];
         });
     }
     err.rethrow();
@@ -293,7 +302,7 @@ void Simulation<Dim>::disph_continuity_Y() {
     smooth(hydro::Weight::Y);                                   // §4 step 4: p̄ = Σ Y W
     if (sc_.numerics.gradient_correction) {
         kernels::with_kernel<Dim>(sc_.numerics.kernel, [&](auto K) {
-            hydro::gradient_correction_pass<Dim, decltype(K)>(p_, neighbors_, box_, hydro::Weight::Y, div_sum_,
+            hydro::gradient_correction_pass<Dim, decltype(K)>(p_, neighbors_, box_, hydro::Weight::Y, p_.divv,
                                                               correction_);
         });
     }
@@ -306,8 +315,8 @@ void Simulation<Dim>::disph_continuity_Y() {
         // pressure jump, and (1/P_i) Σ Y_j v_ij·∇W for ④ (= (m/Y) Σ …, docs/method.md §4), where 1/P_i becomes
         // 1/(p̄_i/2) if P_i < p̄_i/2 (a free surface: P_i at the floor, its neighbours' far above) so that
         // Y_j/P_i ≫ ΔV_j cannot blow the density up (docs/physics.md).
-        p_.divv[i] = smoothed ? -p_.P[i] / (y_[i] * y_[i]) * div_sum_[i]
-                              : -div_sum_[i] / std::max(p_.P[i], 0.5 * y_[i]);
+        p_.divv[i] = smoothed ? -p_.P[i] / (y_[i] * y_[i]) * p_.divv[i]
+                              : -p_.divv[i] / std::max(p_.P[i], 0.5 * y_[i]);
         p_.drhodt[i] = -p_.rho[i] * p_.divv[i];
         const double y = smoothed ? y_[i] : p_.P[i];    // ③ smoothed or ④ raw pressure in the force
         p_over_y2_[i] = p_.P[i] / (y * y);
@@ -361,7 +370,7 @@ void Simulation<Dim>::disph_iterative_Y() {
             eos_at(i);
             p_.Y[i] = p_.P[i] * p_.m[i] / p_.rho[i];
             p_.pbar[i] = y_[i];
-            p_.divv[i] = -div_sum_[i] / y_[i];
+            p_.divv[i] = -p_.divv[i] / y_[i];
             p_over_y2_[i] = 1.0 / y_[i];  // converged: P = p̄
         });
     }
@@ -375,7 +384,7 @@ void Simulation<Dim>::shear_switch() {
     const bool use = sc_.physics.artificial_viscosity && sc_.physics.balsara;
 #pragma omp parallel for schedule(dynamic, parallel::light_chunk) if (parallel::split_light(n))
     for (Index i = 0; i < n; ++i) {
-        p_.curlv[i] = curl_sum_[i] / y_[i];
+        p_.curlv[i] /= y_[i];
         const double div = std::abs(p_.divv[i]);
         p_.balsara[i] = use ? div / (div + p_.curlv[i] + 1e-4 * p_.cs[i] / p_.h[i]) : 1.0;
     }
@@ -406,9 +415,14 @@ bool Simulation<Dim>::conducts() const {
 }
 
 template <int Dim>
+bool Simulation<Dim>::transports() const {
+    return sc_.physics.viscosity || conducts();
+}
+
+template <int Dim>
 void Simulation<Dim>::transport() {
+    if (!transports()) return;
     const bool viscous = sc_.physics.viscosity;
-    if (!viscous && !conducts()) return;
     const hydro::TransportView<Dim> f{p_.x.data(),   p_.v.data(),   p_.m.data(),
                                       p_.rho.data(), p_.h.data(),   p_.T.data(),
                                       eta_.data(),   kappa_.data(), walls_.isothermal.data(),
@@ -442,12 +456,13 @@ template <int Dim>
 void Simulation<Dim>::temperature_rate() {
     const auto n = static_cast<Index>(p_.n_fluid);
     const bool isothermal = sc_.physics.isothermal;
+    const bool transports = this->transports();
 #pragma omp parallel for schedule(dynamic, parallel::light_chunk) if (parallel::split_light(n))
     for (Index i = 0; i < n; ++i) {
         // DT/Dt = -γ_th T ∇·v + (Φ_AV + (conduction + viscous heating) / m) / c_V   (docs/method.md §2)
         p_.dTdt[i] = isothermal ? 0.0
                                 : -p_.gamma_th[i] * p_.T[i] * p_.divv[i] +
-                                      (av_heating_[i] + transport_heat_[i] / p_.m[i]) / c_V_of(i);
+                                      (av_heating_[i] + (transports ? transport_heat_[i] / p_.m[i] : 0.0)) / c_V_of(i);
     }
 }
 
@@ -475,9 +490,10 @@ template <int Dim>
 double Simulation<Dim>::thermal_rate() const {
     const auto n = static_cast<Index>(p_.n_fluid);
     const bool heats = !sc_.physics.isothermal;
+    const bool transports = this->transports();
     return parallel::block_sum<double>(n, parallel::split_light(n), [&](Index i, double& rate) {
         rate -= p_.P[i] * p_.m[i] / p_.rho[i] * p_.divv[i];
-        if (heats) rate += p_.m[i] * av_heating_[i] + transport_heat_[i];
+        if (heats) rate += p_.m[i] * av_heating_[i] + (transports ? transport_heat_[i] : 0.0);
     });
 }
 

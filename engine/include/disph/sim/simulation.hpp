@@ -95,6 +95,7 @@ class Simulation {
     void transport();                 // physical viscosity and heat conduction (docs/method.md §2.4, §2.5)
     void scale_inertia();             // variable inertia method: a /= ξ
     bool conducts() const;
+    bool transports() const;          // viscosity or conduction: the transport pass runs
     void temperature_rate();          // docs/method.md §2: adiabatic, AV, conduction and viscous-heating terms
     void check_finite() const;
     void check_walls() const;         // wall-penetration if a fluid particle lies beyond a wall face
@@ -127,9 +128,11 @@ class Simulation {
     bool thermal_rate_known_ = false;  // false after a restart until the first evaluation
     double thermal_integrated_ = 0.0;  // Diagnostics::thermal_integrated [J]
     // Scratch, one entry per particle.
-    std::vector<double> y_, div_sum_, curl_sum_, p_over_y2_, av_heating_, p_iter_, gradh_;
+    std::vector<double> y_, p_over_y2_, av_heating_, gradh_;
+    std::vector<double> p_iter_;               // the DISPH iteration's pressure, with disph-iterative only
     std::vector<Vec<Dim>> v_half_;
     std::vector<double> T_old_, rho_old_, dTdt_old_, drhodt_old_;
+    // With viscosity or conduction (transports()) only:
     std::vector<double> eta_, kappa_;          // per fluid particle η [Pa s], k [W/(m K)]
     std::vector<double> transport_heat_;       // m c_V dT/dt of conduction and viscous heating [W]
     std::vector<double> laplacian_moment_;     // N_i of the normalised Brookshaw sums (1 without)
