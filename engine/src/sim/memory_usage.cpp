@@ -11,8 +11,7 @@ MemoryUsage Simulation<Dim>::memory_usage() const {
     usage.push_back({"step scratch",
                      capacity_bytes_of(y_, p_over_y2_, av_heating_, p_iter_, gradh_, v_half_,
                                        T_old_, rho_old_, dTdt_old_, drhodt_old_, eta_, kappa_, transport_heat_,
-                                       laplacian_moment_, correction_, displacement_, shift_dv_, shift_drho_,
-                                       shift_dT_)});
+                                       laplacian_moment_, correction_, displacement_)});
     usage.push_back({"walls", walls_.heap_bytes()});
     return usage;
 }

@@ -87,9 +87,6 @@ Simulation<Dim>::Simulation(const Scenario& sc, Particles<Dim> particles, bool r
     if (sc_.numerics.gradient_correction) correction_.assign(p_.n_fluid * Dim * Dim, 0.0);
     if (sc_.numerics.shifting) {
         displacement_.resize(p_.n_fluid);
-        shift_dv_.resize(p_.n_fluid);
-        shift_drho_.resize(p_.n_fluid);
-        shift_dT_.resize(p_.n_fluid);
     }
     if (transports()) {
         eta_.resize(p_.n_fluid);
@@ -533,13 +530,15 @@ double Simulation<Dim>::max_speed() const {
 
 // δr_i = −C_δ (2h_i)² (U Δt/h_i) Σ_j [1 + R (W_ij/W(Δx))^n] ΔV_j ∇_iW_ij from the state of the last evaluation
 // (hydro/shifting_kern.hpp). Its neighbour lists cover it, except on the first step after a restart, which has none.
+// δr_i·∇ρ, δr_i·∇T and δr_i·∇v go to rho_old_, T_old_ and v_half_, which the drift of advance() applies, then
+// overwrites with the old state: no array of their own.
 template <int Dim>
 void Simulation<Dim>::shift(double dt) {
     if (x_at_build_.size() != p_.n_fluid) update_neighbors();
     const double scale_per_h = sc_.numerics.shifting_factor * 4.0 * max_speed() * dt;
     kernels::with_kernel<Dim>(sc_.numerics.kernel, [&](auto K) {
         hydro::shifting_pass<Dim, decltype(K)>(p_, neighbors_, box_, sc_.numerics.h_factor, scale_per_h,
-                                               {&displacement_, &shift_drho_, &shift_dT_, &shift_dv_});
+                                               {&displacement_, &rho_old_, &T_old_, &v_half_});
     });
     if (shifts_density()) conserve_shifted_volume();
 }
@@ -555,14 +554,15 @@ bool Simulation<Dim>::shifts_density() const {
 template <int Dim>
 void Simulation<Dim>::conserve_shifted_volume() {
     const auto n = static_cast<Index>(p_.n_fluid);
+    std::vector<double>& drho = rho_old_;  // δr_i·∇ρ until the drift (shift())
     double before = 0.0, after = 0.0;  // summed in order: the state must not depend on the thread count
     for (Index i = 0; i < n; ++i) {
         before += p_.m[i] / p_.rho[i];
-        after += p_.m[i] / (p_.rho[i] + shift_drho_[i]);
+        after += p_.m[i] / (p_.rho[i] + drho[i]);
     }
     const double scale = after / before;
 #pragma omp parallel for schedule(dynamic, parallel::light_chunk) if (parallel::split_light(n))
-    for (Index i = 0; i < n; ++i) shift_drho_[i] = (p_.rho[i] + shift_drho_[i]) * scale - p_.rho[i];
+    for (Index i = 0; i < n; ++i) drho[i] = (p_.rho[i] + drho[i]) * scale - p_.rho[i];
 }
 
 template <int Dim>
@@ -584,20 +584,21 @@ void Simulation<Dim>::advance(const TimeStep& ts) {
     std::uint64_t limited = 0;
 #pragma omp parallel for reduction(+ : limited) schedule(dynamic, parallel::light_chunk) if (parallel::split_light(n))
     for (Index i = 0; i < n; ++i) {
-        v_half_[i] = p_.v[i] + p_.a[i] * (0.5 * dt);
-        Vec<Dim> d = v_half_[i] * dt;
-        if (shifting) {
+        Vec<Dim> v_half = p_.v[i] + p_.a[i] * (0.5 * dt);
+        Vec<Dim> d = v_half * dt;
+        if (shifting) {  // the changes shift() left in v_half_, rho_old_ and T_old_, overwritten below
             d += displacement_[i];
-            v_half_[i] += shift_dv_[i];
-            if (shift_rho) p_.rho[i] += shift_drho_[i];
-            if (shift_T) p_.T[i] += shift_dT_[i];
+            v_half += v_half_[i];
+            if (shift_rho) p_.rho[i] += rho_old_[i];
+            if (shift_T) p_.T[i] += T_old_[i];
         }
         std::array<int, Dim> stopped;
         if (guard && limit_to_walls<Dim>(faces_, p_.x[i], d, stopped)) {
             ++limited;
             for (int k = 0; k < Dim; ++k)  // the wall-ward velocity goes with the displacement
-                if (stopped[k] * v_half_[i][k] > 0.0) v_half_[i][k] = 0.0;
+                if (stopped[k] * v_half[k] > 0.0) v_half[k] = 0.0;
         }
+        v_half_[i] = v_half;
         p_.x[i] += d;
         box_.wrap(p_.x[i]);
         T_old_[i] = p_.T[i];

@@ -139,9 +139,8 @@ class Simulation {
     std::vector<double> correction_;           // C_i = M_i⁻¹ per fluid particle, with /numerics/gradient_correction
     WallFaces<Dim> faces_;
     std::uint64_t wall_limited_ = 0;           // Diagnostics::wall_limited of the last step
-    // With /numerics/shifting: δr_i of the coming step and δr_i·∇ρ, δr_i·∇T, δr_i·∇v.
-    std::vector<Vec<Dim>> displacement_, shift_dv_;
-    std::vector<double> shift_drho_, shift_dT_;
+    // With /numerics/shifting: δr_i of the coming step (its δr_i·∇ρ, δr_i·∇T, δr_i·∇v: see shift()).
+    std::vector<Vec<Dim>> displacement_;
 };
 
 }  // namespace disph
