@@ -176,6 +176,7 @@ void Simulation<Dim>::update_neighbors() {
     // The skin of the next build follows from how fast this one was used up (sim/verlet_skin.hpp).
     const auto n = static_cast<Index>(p_.n_fluid);
     bool rebuild = x_at_build_.size() != p_.n_fluid;
+    const std::vector<double>& h_build = adaptive_h() ? h_at_build_ : p_.h;  // a fixed h stays what it was
     double used = 0.0;  // max_i (h_i + d_max) / h_i(build) - 1
     if (!rebuild) {
         double moved2 = 0.0;
@@ -188,8 +189,8 @@ void Simulation<Dim>::update_neighbors() {
         max_displacement_ = std::sqrt(moved2);
 #pragma omp for reduction(max : outgrown, used) schedule(dynamic, parallel::light_chunk)
         for (Index i = 0; i < n; ++i) {
-            if (p_.h[i] + max_displacement_ > (1.0 + skin_) * h_at_build_[i]) outgrown = 1;
-            used = std::max(used, (p_.h[i] + max_displacement_) / h_at_build_[i] - 1.0);
+            if (p_.h[i] + max_displacement_ > (1.0 + skin_) * h_build[i]) outgrown = 1;
+            used = std::max(used, (p_.h[i] + max_displacement_) / h_build[i] - 1.0);
         }
         }
         rebuild = outgrown != 0;
@@ -205,7 +206,7 @@ void Simulation<Dim>::update_neighbors() {
     neighbors_.build(box_, p_.x, p_.h, p_.n_fluid, scale);
     build_marker_neighbors(walls_, box_, p_, scale);
     x_at_build_.assign(p_.x.begin(), p_.x.begin() + n);
-    h_at_build_.assign(p_.h.begin(), p_.h.begin() + n);
+    if (adaptive_h()) h_at_build_.assign(p_.h.begin(), p_.h.begin() + n);
     max_displacement_ = 0.0;
     steps_since_build_ = 0;
 }

@@ -115,7 +115,7 @@ class Simulation {
     WallSet<Dim> walls_;
     NeighborList<Dim> neighbors_;
     std::vector<Vec<Dim>> x_at_build_;
-    std::vector<double> h_at_build_;
+    std::vector<double> h_at_build_;  // with adaptive h only
     double max_displacement_ = 0.0;   // since the last neighbour-list build
     double skin_ = 0.0;               // Verlet skin of the current lists (sim/verlet_skin.hpp)
     std::uint64_t steps_since_build_ = 0;
