@@ -184,13 +184,9 @@ void Simulation<Dim>::update_neighbors() {
 #pragma omp parallel if (parallel::split_light(n))
         {
 #pragma omp for reduction(max : moved2) schedule(dynamic, parallel::light_chunk)
-        for (Index i = 0; i < n; ++i) {
-            Vec<Dim> x_build;
-            for (int k = 0; k < Dim; ++k) x_build[k] = x_at_build_[i][k];
-            moved2 = std::max(moved2, norm2(box_.separation(p_.x[i], x_build)));
-        }
+        for (Index i = 0; i < n; ++i) moved2 = std::max(moved2, norm2(box_.separation(p_.x[i], x_at_build_[i])));
 #pragma omp single
-        max_displacement_ = std::sqrt(moved2) + x_build_rounding_;
+        max_displacement_ = std::sqrt(moved2);
 #pragma omp for reduction(max : outgrown, used) schedule(dynamic, parallel::light_chunk)
         for (Index i = 0; i < n; ++i) {
             if (p_.h[i] + max_displacement_ > (1.0 + skin_) * h_build[i]) outgrown = 1;
@@ -209,18 +205,7 @@ void Simulation<Dim>::update_neighbors() {
     const double scale = kernels::CubicSpline<Dim>::support_factor * (1.0 + skin_);
     neighbors_.build(box_, p_.x, p_.h, p_.n_fluid, scale);
     build_marker_neighbors(walls_, box_, p_, scale);
-    x_at_build_.resize(p_.n_fluid);
-    double x_max = 0.0;
-#pragma omp parallel for reduction(max : x_max) schedule(dynamic, parallel::light_chunk) if (parallel::split_light(n))
-    for (Index i = 0; i < n; ++i) {
-        for (int k = 0; k < Dim; ++k) {
-            x_at_build_[i][k] = static_cast<float>(p_.x[i][k]);
-            x_max = std::max(x_max, std::abs(p_.x[i][k]));
-        }
-    }
-    // Rounding to nearest float moves each coordinate by at most 2^-24 |x| (or half the least subnormal).
-    x_build_rounding_ = std::sqrt(static_cast<double>(Dim)) *
-                        (0x1p-24 * x_max + static_cast<double>(std::numeric_limits<float>::denorm_min()));
+    x_at_build_.assign(p_.x.begin(), p_.x.begin() + n);
     if (adaptive_h()) h_at_build_.assign(p_.h.begin(), p_.h.begin() + n);
     max_displacement_ = 0.0;
     steps_since_build_ = 0;

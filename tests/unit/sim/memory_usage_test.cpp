@@ -51,9 +51,9 @@ TEST_CASE("Memory: the 3-D box at rest holds no more bytes per particle than mea
     CHECK(per_particle.at("neighbour lists") <= 92 * 4 + 8 + 0.01);
     CHECK(per_particle.at("cell list") <= 42.0);
     CHECK(per_particle.at("list build buffers") <= 3.0);  // candidate buffers of one or two threads
-    CHECK(per_particle.at("list rebuild check") == 12.0);  // the positions of the build in floats (h is fixed)
+    CHECK(per_particle.at("list rebuild check") == 24.0);  // the positions of the build (h is fixed)
     // y, p/y², AV heating, grad-h (4 × 8), v_half (24), the old T, ρ, dT/dt, dρ/dt (4 × 8), C_i (72), δr_i (24).
     CHECK(per_particle.at("step scratch") == 4 * 8 + 24 + 4 * 8 + 72 + 24);
     CHECK(per_particle.at("walls") < 0.01);  // the one offset of an empty marker list
-    CHECK(total <= 836.0);  // 834.1 measured
+    CHECK(total <= 850.0);
 }

@@ -13,7 +13,6 @@
 #include "disph/sim/diagnostics.hpp"
 #include "disph/sim/materials.hpp"
 
-#include <array>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -115,10 +114,7 @@ class Simulation {
     Particles<Dim> p_;
     WallSet<Dim> walls_;
     NeighborList<Dim> neighbors_;
-    // The positions of the last list build in single precision: the displacements measured from them are off
-    // by at most x_build_rounding_, which the list check adds to them, so that it stays conservative.
-    std::vector<std::array<float, Dim>> x_at_build_;
-    double x_build_rounding_ = 0.0;   // [m]
+    std::vector<Vec<Dim>> x_at_build_;
     std::vector<double> h_at_build_;  // with adaptive h only
     double max_displacement_ = 0.0;   // since the last neighbour-list build
     double skin_ = 0.0;               // Verlet skin of the current lists (sim/verlet_skin.hpp)
