@@ -55,5 +55,5 @@ TEST_CASE("Memory: the 3-D box at rest holds no more bytes per particle than mea
     // y, p/y², AV heating, grad-h (4 × 8), v_half (24), the old T, ρ, dT/dt, dρ/dt (4 × 8), C_i (72), δr_i (24).
     CHECK(per_particle.at("step scratch") == 4 * 8 + 24 + 4 * 8 + 72 + 24);
     CHECK(per_particle.at("walls") < 0.01);  // the one offset of an empty marker list
-    CHECK(total <= 850.0);
+    CHECK(total <= 848.0);  // 846.1 measured
 }
