@@ -80,15 +80,11 @@ Simulation<Dim>::Simulation(const Scenario& sc, Particles<Dim> particles, bool r
     if (sc_.numerics.scheme == Scheme::disph_iterative) p_iter_.assign(n, 0.0);
     v_half_.resize(p_.n_fluid);
     for (auto* v : {&T_old_, &rho_old_, &dTdt_old_, &drhodt_old_}) v->resize(p_.n_fluid);
+    if (sc_.numerics.gradient_correction) correction_.assign(p_.n_fluid * Dim * Dim, 0.0);
+    if (sc_.numerics.shifting) displacement_.resize(p_.n_fluid);
     if (transports()) {
         transport_heat_.assign(p_.n_fluid, 0.0);
         laplacian_moment_.assign(p_.n_fluid, 1.0);
-    }
-    if (sc_.numerics.gradient_correction) correction_.assign(p_.n_fluid * Dim * Dim, 0.0);
-    if (sc_.numerics.shifting) {
-        displacement_.resize(p_.n_fluid);
-    }
-    if (transports()) {
         eta_.resize(p_.n_fluid);
         kappa_.resize(p_.n_fluid);
         for (std::size_t i = 0; i < p_.n_fluid; ++i) {
