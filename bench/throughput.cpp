@@ -39,7 +39,7 @@ struct Case {
     double velocity = 0.0;      // amplitude of an optional shear + compression flow [m/s]
     bool viscosity = true;      // artificial viscosity
     std::string smoothing_length;  // adaptive or fixed; empty: the engine's default
-    double skin = -1.0;            // Verlet skin; < 0: the engine's default
+    double skin = -1.0;            // largest Verlet skin; < 0: the engine's default
 };
 
 // 40 GPa, 3500 K liquid iron (rho = 8377 kg/m^3, c_s = 5765 m/s), periodic on every axis, no walls.
@@ -102,6 +102,16 @@ std::uint64_t digest(const disph::Particles<3>& p) {
     return hash;
 }
 
+// One line per component, "memory <bytes per particle> <component>", then the total.
+void print_memory_usage(const disph::MemoryUsage& usage, std::size_t n) {
+    std::size_t total = 0;
+    for (const auto& item : usage) {
+        std::printf("memory %8.1f %s\n", static_cast<double>(item.bytes) / static_cast<double>(n), item.component.c_str());
+        total += item.bytes;
+    }
+    std::printf("memory %8.1f total\n", static_cast<double>(total) / static_cast<double>(n));
+}
+
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 double cpu_seconds() {
@@ -139,6 +149,7 @@ int main(int argc, char** argv) {
     bool header = false;
     bool show_digest = false;
     bool best = false;
+    bool memory = false;
     CLI::App app{"disph throughput: particle updates per second of the stepping loop, one line per thread count"};
     app.add_option("--scheme", c.scheme, "ssph, disph-iterative, disph-smoothed, disph-raw")->capture_default_str();
     app.add_option("--kernel", c.kernel, "cubic-spline, wendland-c2, wendland-c4, wendland-c6")->capture_default_str();
@@ -149,10 +160,11 @@ int main(int argc, char** argv) {
     app.add_option("--repeats", repeats, "timed repeats; the median is reported")->capture_default_str()->check(CLI::PositiveNumber);
     app.add_option("--velocity", c.velocity, "amplitude of a smooth shear + compression flow [m/s] (0: at rest)")->capture_default_str();
     app.add_option("--smoothing-length", c.smoothing_length, "adaptive or fixed (default: the engine's)");
-    app.add_option("--skin", c.skin, "Verlet skin of the neighbour lists (default: the engine's)");
+    app.add_option("--skin", c.skin, "largest Verlet skin of the neighbour lists (default: the engine's)");
     app.add_flag("--no-viscosity{false}", c.viscosity, "switch artificial viscosity off");
     app.add_flag("--best", best, "report the fastest repeat instead of the median (for A/B comparisons on a busy machine)");
     app.add_flag("--digest", show_digest, "append a hash of the final particle state (x, v, T, rho, P, Y, h)");
+    app.add_flag("--memory", memory, "append the heap bytes per particle held by each component after the run");
     app.add_flag("--header", header, "print the column names first");
     CLI11_PARSE(app, argc, argv);
 
@@ -183,7 +195,7 @@ int main(int argc, char** argv) {
         // A rebuild of the list the stepping uses (with its skin); the first build also pays page faults.
         disph::NeighborList<3> nl;
         const auto& p = sim.particles();
-        const double list_scale = disph::kernels::WendlandC2<3>::support_factor * (1.0 + sc.numerics.neighbor_skin);
+        const double list_scale = disph::kernels::WendlandC2<3>::support_factor * (1.0 + sim.neighbor_skin());
         nl.build(sim.box(), p.x, p.h, p.n_fluid, list_scale);
         const auto t_list = Clock::now();
         nl.build(sim.box(), p.x, p.h, p.n_fluid, list_scale);
@@ -198,6 +210,7 @@ int main(int argc, char** argv) {
                     updates / nt, static_cast<double>(n) * steps / cpu[med], rss / static_cast<double>(n), list_s,
                     100.0 * cpu[med] / (wall[med] * nt), load);
         if (show_digest) std::printf("digest %016llx\n", static_cast<unsigned long long>(digest(sim.particles())));
+        if (memory) print_memory_usage(sim.memory_usage(), n);
         std::fflush(stdout);
     }
     return 0;

@@ -2,6 +2,8 @@
 // model does the rest.
 #include "disph/sim/estimate.hpp"
 
+#include "disph/kernels/kernel.hpp"
+#include "disph/neighbors/neighbor_list.hpp"
 #include "disph/parallel/thread_count.hpp"
 #include "disph/scenario/builder.hpp"
 #include "disph/scenario/expression.hpp"
@@ -62,7 +64,11 @@ Estimate estimate_in(const Scenario& sc) {
     const TimeStep ts = sim.next_timestep(std::numeric_limits<double>::infinity(), Limiter::output);
     e.dt = ts.dt;
     e.limiter = to_string(ts.limiter);
-    set_counts(e, sc, static_cast<double>(sim.neighbor_pairs()) / static_cast<double>(std::max<std::size_t>(p.n_fluid, 1)));
+    // The model counts the pairs of a list with the scenario's skin (docs/cost-model.md), the largest a run takes.
+    NeighborList<Dim> fitted_list;
+    fitted_list.build(sim.box(), p.x, p.h, p.n_fluid,
+                      kernels::CubicSpline<Dim>::support_factor * (1.0 + sc.numerics.neighbor_skin));
+    set_counts(e, sc, static_cast<double>(fitted_list.total_pairs()) / static_cast<double>(std::max<std::size_t>(p.n_fluid, 1)));
     return e;
 }
 

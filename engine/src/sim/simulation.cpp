@@ -8,6 +8,7 @@
 #include "disph/parallel/loops.hpp"
 #include "disph/sim/closed_volume.hpp"
 #include "disph/sim/parallel_error.hpp"
+#include "disph/sim/verlet_skin.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -91,24 +92,22 @@ Simulation<Dim>::Simulation(const Scenario& sc, Particles<Dim> particles, bool r
         p_ = std::move(fluid_only);
     }
     const std::size_t n = p_.size();
-    for (auto* v : {&y_, &div_sum_, &curl_sum_, &p_over_y2_, &av_heating_, &p_iter_, &gradh_}) v->assign(n, 0.0);
+    for (auto* v : {&y_, &p_over_y2_, &av_heating_, &gradh_}) v->assign(n, 0.0);
+    if (sc_.numerics.scheme == Scheme::disph_iterative) p_iter_.assign(n, 0.0);
     v_half_.resize(p_.n_fluid);
     for (auto* v : {&T_old_, &rho_old_, &dTdt_old_, &drhodt_old_}) v->resize(p_.n_fluid);
-    transport_heat_.assign(p_.n_fluid, 0.0);
-    laplacian_moment_.assign(p_.n_fluid, 1.0);
     if (sc_.numerics.gradient_correction) correction_.assign(p_.n_fluid * Dim * Dim, 0.0);
-    if (sc_.numerics.shifting) {
-        displacement_.resize(p_.n_fluid);
-        shift_dv_.resize(p_.n_fluid);
-        shift_drho_.resize(p_.n_fluid);
-        shift_dT_.resize(p_.n_fluid);
-    }
-    eta_.resize(p_.n_fluid);
-    kappa_.resize(p_.n_fluid);
-    for (std::size_t i = 0; i < p_.n_fluid; ++i) {
-        const Material& mat = materials_[static_cast<std::size_t>(p_.material[i])];
-        eta_[i] = mat.viscosity;
-        kappa_[i] = mat.conductivity;
+    if (sc_.numerics.shifting) displacement_.resize(p_.n_fluid);
+    if (transports()) {
+        transport_heat_.assign(p_.n_fluid, 0.0);
+        laplacian_moment_.assign(p_.n_fluid, 1.0);
+        eta_.resize(p_.n_fluid);
+        kappa_.resize(p_.n_fluid);
+        for (std::size_t i = 0; i < p_.n_fluid; ++i) {
+            const Material& mat = materials_[static_cast<std::size_t>(p_.material[i])];
+            eta_[i] = mat.viscosity;
+            kappa_[i] = mat.conductivity;
+        }
     }
     check_walls();
     if (continuity_density()) closed_volume_ = closed_domain_volume(sc_, box_, fluid_volume());
@@ -186,10 +185,11 @@ template <int Dim>
 void Simulation<Dim>::update_neighbors() {
     // The lists hold every pair within (1+skin)·2·max(h_i, h_j) of the build. A pair is still covered
     // while each particle keeps h_i + d_max <= (1+skin) h_i(build), d_max the largest displacement since.
-    const double skin = sc_.numerics.neighbor_skin;
-    const double scale = kernels::CubicSpline<Dim>::support_factor * (1.0 + skin);
+    // The skin of the next build follows from how fast this one was used up (sim/verlet_skin.hpp).
     const auto n = static_cast<Index>(p_.n_fluid);
     bool rebuild = x_at_build_.size() != p_.n_fluid;
+    const std::vector<double>& h_build = adaptive_h() ? h_at_build_ : p_.h;  // a fixed h stays what it was
+    double used = 0.0;  // max_i (h_i + d_max) / h_i(build) - 1
     if (!rebuild) {
         double moved2 = 0.0;
         int outgrown = 0;
@@ -199,24 +199,33 @@ void Simulation<Dim>::update_neighbors() {
         for (Index i = 0; i < n; ++i) moved2 = std::max(moved2, norm2(box_.separation(p_.x[i], x_at_build_[i])));
 #pragma omp single
         max_displacement_ = std::sqrt(moved2);
-#pragma omp for reduction(max : outgrown) schedule(dynamic, parallel::light_chunk)
-        for (Index i = 0; i < n; ++i)
-            if (p_.h[i] + max_displacement_ > (1.0 + skin) * h_at_build_[i]) outgrown = 1;
+#pragma omp for reduction(max : outgrown, used) schedule(dynamic, parallel::light_chunk)
+        for (Index i = 0; i < n; ++i) {
+            if (p_.h[i] + max_displacement_ > (1.0 + skin_) * h_build[i]) outgrown = 1;
+            used = std::max(used, (p_.h[i] + max_displacement_) / h_build[i] - 1.0);
+        }
         }
         rebuild = outgrown != 0;
     }
     if (!rebuild) return;
+    // With adaptive h the skin also bounds each Newton step of h (update_smoothing_lengths): a smaller one
+    // would clamp them more often and change the converged h, so it stays at its largest there.
+    const double max_skin = sc_.numerics.neighbor_skin;
+    if (adaptive_h()) skin_ = max_skin;
+    else if (x_at_build_.size() != p_.n_fluid) skin_ = VerletSkin::first(max_skin);
+    else skin_ = VerletSkin::next(used, steps_since_build_, max_skin);
+    const double scale = kernels::CubicSpline<Dim>::support_factor * (1.0 + skin_);
     neighbors_.build(box_, p_.x, p_.h, p_.n_fluid, scale);
     build_marker_neighbors(walls_, box_, p_, scale);
     x_at_build_.assign(p_.x.begin(), p_.x.begin() + n);
-    h_at_build_.assign(p_.h.begin(), p_.h.begin() + n);
+    if (adaptive_h()) h_at_build_.assign(p_.h.begin(), p_.h.begin() + n);
     max_displacement_ = 0.0;
+    steps_since_build_ = 0;
 }
 
 template <int Dim>
 void Simulation<Dim>::update_smoothing_lengths() {
     const double target = std::pow(2.0 * sc_.numerics.h_factor, Dim);
-    const double skin = sc_.numerics.neighbor_skin;
     const auto n = static_cast<Index>(p_.n_fluid);
     constexpr int max_newton = 8;
     constexpr double max_change = 1.2;  // per Newton step
@@ -231,7 +240,7 @@ void Simulation<Dim>::update_smoothing_lengths() {
                 const hydro::NumberDensity nd =
                     hydro::number_density<Dim, Kernel>(p_.x[i], p_.h[i], neighbors_.of(i), p_.x.data(), box_);
                 double h = hydro::newton_smoothing_length<Dim>(p_.h[i], nd, target, max_change);
-                const double h_list = (1.0 + skin) * h_at_build_[i] - max_displacement_;  // what the list covers
+                const double h_list = (1.0 + skin_) * h_at_build_[i] - max_displacement_;  // what the list covers
                 if (h > h_list) {
                     h = h_list;
                     clamped = 1;
@@ -244,11 +253,12 @@ void Simulation<Dim>::update_smoothing_lengths() {
     }
 }
 
+// The divergence and curl sums go to p_.divv and p_.curlv, which the scheme then turns into ∇·v and |∇×v| in place.
 template <int Dim>
 void Simulation<Dim>::smooth(hydro::Weight weight) {
     kernels::with_kernel<Dim>(sc_.numerics.kernel, [&](auto K) {
         hydro::density_pass<Dim, decltype(K)>(p_, neighbors_, box_, weight, adaptive_h(),
-                                              {&y_, &div_sum_, &curl_sum_, &gradh_});
+                                              {&y_, &p_.divv, &p_.curlv, &gradh_});
     });
 }
 
@@ -275,7 +285,7 @@ void Simulation<Dim>::ssph_density() {
             p_.pbar[i] = y_[i];
             eos_at(i);
             p_.Y[i] = p_.P[i] * p_.m[i] / p_.rho[i];
-            p_.divv[i] = -div_sum_[i] / y_[i];
+            p_.divv[i] = -p_.divv[i] / y_[i];
         });
     }
     err.rethrow();
@@ -302,7 +312,7 @@ void Simulation<Dim>::disph_continuity_Y() {
     smooth(hydro::Weight::Y);                                   // §4 step 4: p̄ = Σ Y W
     if (sc_.numerics.gradient_correction) {
         kernels::with_kernel<Dim>(sc_.numerics.kernel, [&](auto K) {
-            hydro::gradient_correction_pass<Dim, decltype(K)>(p_, neighbors_, box_, hydro::Weight::Y, div_sum_,
+            hydro::gradient_correction_pass<Dim, decltype(K)>(p_, neighbors_, box_, hydro::Weight::Y, p_.divv,
                                                               correction_);
         });
     }
@@ -315,8 +325,8 @@ void Simulation<Dim>::disph_continuity_Y() {
         // pressure jump, and (1/P_i) Σ Y_j v_ij·∇W for ④ (= (m/Y) Σ …, docs/method.md §4), where 1/P_i becomes
         // 1/(p̄_i/2) if P_i < p̄_i/2 (a free surface: P_i at the floor, its neighbours' far above) so that
         // Y_j/P_i ≫ ΔV_j cannot blow the density up (docs/physics.md).
-        p_.divv[i] = smoothed ? -p_.P[i] / (y_[i] * y_[i]) * div_sum_[i]
-                              : -div_sum_[i] / std::max(p_.P[i], 0.5 * y_[i]);
+        p_.divv[i] = smoothed ? -p_.P[i] / (y_[i] * y_[i]) * p_.divv[i]
+                              : -p_.divv[i] / std::max(p_.P[i], 0.5 * y_[i]);
         p_.drhodt[i] = -p_.rho[i] * p_.divv[i];
         const double y = smoothed ? y_[i] : p_.P[i];    // ③ smoothed or ④ raw pressure in the force
         p_over_y2_[i] = p_.P[i] / (y * y);
@@ -370,7 +380,7 @@ void Simulation<Dim>::disph_iterative_Y() {
             eos_at(i);
             p_.Y[i] = p_.P[i] * p_.m[i] / p_.rho[i];
             p_.pbar[i] = y_[i];
-            p_.divv[i] = -div_sum_[i] / y_[i];
+            p_.divv[i] = -p_.divv[i] / y_[i];
             p_over_y2_[i] = 1.0 / y_[i];  // converged: P = p̄
         });
     }
@@ -384,7 +394,7 @@ void Simulation<Dim>::shear_switch() {
     const bool use = sc_.physics.artificial_viscosity && sc_.physics.balsara;
 #pragma omp parallel for schedule(dynamic, parallel::light_chunk) if (parallel::split_light(n))
     for (Index i = 0; i < n; ++i) {
-        p_.curlv[i] = curl_sum_[i] / y_[i];
+        p_.curlv[i] /= y_[i];
         const double div = std::abs(p_.divv[i]);
         p_.balsara[i] = use ? div / (div + p_.curlv[i] + 1e-4 * p_.cs[i] / p_.h[i]) : 1.0;
     }
@@ -415,9 +425,14 @@ bool Simulation<Dim>::conducts() const {
 }
 
 template <int Dim>
+bool Simulation<Dim>::transports() const {
+    return sc_.physics.viscosity || conducts();
+}
+
+template <int Dim>
 void Simulation<Dim>::transport() {
+    if (!transports()) return;
     const bool viscous = sc_.physics.viscosity;
-    if (!viscous && !conducts()) return;
     const hydro::TransportView<Dim> f{p_.x.data(),   p_.v.data(),   p_.m.data(),
                                       p_.rho.data(), p_.h.data(),   p_.T.data(),
                                       eta_.data(),   kappa_.data(), walls_.isothermal.data(),
@@ -451,12 +466,13 @@ template <int Dim>
 void Simulation<Dim>::temperature_rate() {
     const auto n = static_cast<Index>(p_.n_fluid);
     const bool isothermal = sc_.physics.isothermal;
+    const bool transports = this->transports();
 #pragma omp parallel for schedule(dynamic, parallel::light_chunk) if (parallel::split_light(n))
     for (Index i = 0; i < n; ++i) {
         // DT/Dt = -γ_th T ∇·v + (Φ_AV + (conduction + viscous heating) / m) / c_V   (docs/method.md §2)
         p_.dTdt[i] = isothermal ? 0.0
                                 : -p_.gamma_th[i] * p_.T[i] * p_.divv[i] +
-                                      (av_heating_[i] + transport_heat_[i] / p_.m[i]) / c_V_of(i);
+                                      (av_heating_[i] + (transports ? transport_heat_[i] / p_.m[i] : 0.0)) / c_V_of(i);
     }
 }
 
@@ -484,9 +500,10 @@ template <int Dim>
 double Simulation<Dim>::thermal_rate() const {
     const auto n = static_cast<Index>(p_.n_fluid);
     const bool heats = !sc_.physics.isothermal;
+    const bool transports = this->transports();
     return parallel::block_sum<double>(n, parallel::split_light(n), [&](Index i, double& rate) {
         rate -= p_.P[i] * p_.m[i] / p_.rho[i] * p_.divv[i];
-        if (heats) rate += p_.m[i] * av_heating_[i] + transport_heat_[i];
+        if (heats) rate += p_.m[i] * av_heating_[i] + (transports ? transport_heat_[i] : 0.0);
     });
 }
 
@@ -521,13 +538,15 @@ double Simulation<Dim>::max_speed() const {
 
 // δr_i = −C_δ (2h_i)² (U Δt/h_i) Σ_j [1 + R (W_ij/W(Δx))^n] ΔV_j ∇_iW_ij from the state of the last evaluation
 // (hydro/shifting_kern.hpp). Its neighbour lists cover it, except on the first step after a restart, which has none.
+// δr_i·∇ρ, δr_i·∇T and δr_i·∇v go to rho_old_, T_old_ and v_half_, which the drift of advance() applies, then
+// overwrites with the old state: no array of their own.
 template <int Dim>
 void Simulation<Dim>::shift(double dt) {
     if (x_at_build_.size() != p_.n_fluid) update_neighbors();
     const double scale_per_h = sc_.numerics.shifting_factor * 4.0 * max_speed() * dt;
     kernels::with_kernel<Dim>(sc_.numerics.kernel, [&](auto K) {
         hydro::shifting_pass<Dim, decltype(K)>(p_, neighbors_, box_, sc_.numerics.h_factor, scale_per_h,
-                                               {&displacement_, &shift_drho_, &shift_dT_, &shift_dv_});
+                                               {&displacement_, &rho_old_, &T_old_, &v_half_});
     });
     if (shifts_density()) conserve_shifted_volume();
 }
@@ -587,14 +606,15 @@ void Simulation<Dim>::keep_closed_volume() {
 template <int Dim>
 void Simulation<Dim>::conserve_shifted_volume() {
     const auto n = static_cast<Index>(p_.n_fluid);
+    std::vector<double>& drho = rho_old_;  // δr_i·∇ρ until the drift (shift())
     double before = 0.0, after = 0.0;  // summed in order: the state must not depend on the thread count
     for (Index i = 0; i < n; ++i) {
         before += p_.m[i] / p_.rho[i];
-        after += p_.m[i] / (p_.rho[i] + shift_drho_[i]);
+        after += p_.m[i] / (p_.rho[i] + drho[i]);
     }
     const double scale = after / before;
 #pragma omp parallel for schedule(dynamic, parallel::light_chunk) if (parallel::split_light(n))
-    for (Index i = 0; i < n; ++i) shift_drho_[i] = (p_.rho[i] + shift_drho_[i]) * scale - p_.rho[i];
+    for (Index i = 0; i < n; ++i) drho[i] = (p_.rho[i] + drho[i]) * scale - p_.rho[i];
 }
 
 template <int Dim>
@@ -616,20 +636,21 @@ void Simulation<Dim>::advance(const TimeStep& ts) {
     std::uint64_t limited = 0;
 #pragma omp parallel for reduction(+ : limited) schedule(dynamic, parallel::light_chunk) if (parallel::split_light(n))
     for (Index i = 0; i < n; ++i) {
-        v_half_[i] = p_.v[i] + p_.a[i] * (0.5 * dt);
-        Vec<Dim> d = v_half_[i] * dt;
-        if (shifting) {
+        Vec<Dim> v_half = p_.v[i] + p_.a[i] * (0.5 * dt);
+        Vec<Dim> d = v_half * dt;
+        if (shifting) {  // the changes shift() left in v_half_, rho_old_ and T_old_, overwritten below
             d += displacement_[i];
-            v_half_[i] += shift_dv_[i];
-            if (shift_rho) p_.rho[i] += shift_drho_[i];
-            if (shift_T) p_.T[i] += shift_dT_[i];
+            v_half += v_half_[i];
+            if (shift_rho) p_.rho[i] += rho_old_[i];
+            if (shift_T) p_.T[i] += T_old_[i];
         }
         std::array<int, Dim> stopped;
         if (guard && limit_to_walls<Dim>(faces_, p_.x[i], d, stopped)) {
             ++limited;
             for (int k = 0; k < Dim; ++k)  // the wall-ward velocity goes with the displacement
-                if (stopped[k] * v_half_[i][k] > 0.0) v_half_[i][k] = 0.0;
+                if (stopped[k] * v_half[k] > 0.0) v_half[k] = 0.0;
         }
+        v_half_[i] = v_half;
         p_.x[i] += d;
         box_.wrap(p_.x[i]);
         T_old_[i] = p_.T[i];
@@ -640,6 +661,7 @@ void Simulation<Dim>::advance(const TimeStep& ts) {
         p_.rho[i] += p_.drhodt[i] * dt;
         p_.v[i] = v_half_[i] + p_.a[i] * (0.5 * dt);
     }
+    ++steps_since_build_;
     const double rate_old = thermal_rate_;
     evaluate();
     // The trapezoid rule of the T update below (the first step after a restart has only the new rate).

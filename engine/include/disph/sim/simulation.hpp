@@ -4,6 +4,7 @@
 #include "disph/boundary/wall_guard.hpp"
 #include "disph/boundary/walls.hpp"
 #include "disph/core/box.hpp"
+#include "disph/core/memory.hpp"
 #include "disph/core/particles.hpp"
 #include "disph/hydro/pair_view.hpp"
 #include "disph/integrate/timestep.hpp"
@@ -82,6 +83,9 @@ class Simulation {
     const WallSet<Dim>& walls() const { return walls_; }
     const std::vector<Material>& materials() const { return materials_; }
     std::size_t neighbor_pairs() const { return neighbors_.total_pairs(); }
+    double neighbor_skin() const { return skin_; }  // of the current lists
+    // Heap bytes held by component, from the containers' capacities (docs/performance.md, "Memory per particle").
+    MemoryUsage memory_usage() const;
     Diagnostics diagnostics() const;
 
   private:
@@ -102,6 +106,7 @@ class Simulation {
     void transport();                 // physical viscosity and heat conduction (docs/method.md §2.4, §2.5)
     void scale_inertia();             // variable inertia method: a /= ξ
     bool conducts() const;
+    bool transports() const;          // viscosity or conduction: the transport pass runs
     void temperature_rate();          // docs/method.md §2: adiabatic, AV, conduction and viscous-heating terms
     void check_finite() const;
     void check_walls() const;         // wall-penetration if a fluid particle lies beyond a wall face
@@ -125,8 +130,10 @@ class Simulation {
     WallSet<Dim> walls_;
     NeighborList<Dim> neighbors_;
     std::vector<Vec<Dim>> x_at_build_;
-    std::vector<double> h_at_build_;
+    std::vector<double> h_at_build_;  // with adaptive h only
     double max_displacement_ = 0.0;   // since the last neighbour-list build
+    double skin_ = 0.0;               // Verlet skin of the current lists (sim/verlet_skin.hpp)
+    std::uint64_t steps_since_build_ = 0;
     Vec<Dim> gravity_{};
     bool disph_ = true;
     double time_ = 0.0;
@@ -137,18 +144,19 @@ class Simulation {
     double thermal_integrated_ = 0.0;  // Diagnostics::thermal_integrated [J]
     double closed_volume_ = 0.0;       // closed_volume()
     // Scratch, one entry per particle.
-    std::vector<double> y_, div_sum_, curl_sum_, p_over_y2_, av_heating_, p_iter_, gradh_;
+    std::vector<double> y_, p_over_y2_, av_heating_, gradh_;
+    std::vector<double> p_iter_;               // the DISPH iteration's pressure, with disph-iterative only
     std::vector<Vec<Dim>> v_half_;
     std::vector<double> T_old_, rho_old_, dTdt_old_, drhodt_old_;
+    // With viscosity or conduction (transports()) only:
     std::vector<double> eta_, kappa_;          // per fluid particle η [Pa s], k [W/(m K)]
     std::vector<double> transport_heat_;       // m c_V dT/dt of conduction and viscous heating [W]
     std::vector<double> laplacian_moment_;     // N_i of the normalised Brookshaw sums (1 without)
     std::vector<double> correction_;           // C_i = M_i⁻¹ per fluid particle, with /numerics/gradient_correction
     WallFaces<Dim> faces_;
     std::uint64_t wall_limited_ = 0;           // Diagnostics::wall_limited of the last step
-    // With /numerics/shifting: δr_i of the coming step and δr_i·∇ρ, δr_i·∇T, δr_i·∇v.
-    std::vector<Vec<Dim>> displacement_, shift_dv_;
-    std::vector<double> shift_drho_, shift_dT_;
+    // With /numerics/shifting: δr_i of the coming step (its δr_i·∇ρ, δr_i·∇T, δr_i·∇v: see shift()).
+    std::vector<Vec<Dim>> displacement_;
 };
 
 }  // namespace disph
