@@ -64,14 +64,12 @@ RelaxationReport relax_points(std::vector<Vec<Dim>>& points, const std::vector<c
         const std::vector<Vec<Dim>> all = with_ghosts(points, s, support);
         const std::vector<double> ones(all.size(), 1.0), rho(all.size(), 1.0), mass(all.size(), dV), hs(all.size(), h);
         const std::vector<Vec<Dim>> zero(all.size());
-        const std::vector<std::int32_t> one_material(all.size(), 0);
         CellList<Dim> cells;
         cells.build(s.box, all, 0, all.size(), support);
         std::vector<Vec<Dim>> move(n);
         kernels::with_kernel<Dim>(s.kernel, [&](auto K) {
             using Kernel = decltype(K);
-            const hydro::ShiftView<Dim> f{all.data(), zero.data(), mass.data(), rho.data(), ones.data(), hs.data(), one_material.data(),
-                                          s.h_factor};
+            const hydro::ShiftView<Dim> f{all.data(), zero.data(), mass.data(), rho.data(), ones.data(), hs.data(), s.h_factor};
 #pragma omp parallel for schedule(dynamic, 256)
             for (std::size_t i = 0; i < n; ++i) {
                 if (!movable[i]) continue;

@@ -107,8 +107,7 @@ TEST_CASE("Shifting: the first-order changes of rho, T and v are exact for linea
 TEST_CASE("Shifting: at a free surface the displacement is tangential or zero", "[hydro][shifting]") {
     const Scene s = lattice_scene(20, 0.2, true, 11);
     const Shift out = shift(s, 0.05);
-    const hydro::ShiftView<2> f{s.p.x.data(), s.p.v.data(), s.p.m.data(), s.p.rho.data(), s.p.T.data(), s.p.h.data(), s.p.material.data(),
-                                  h_factor};
+    const hydro::ShiftView<2> f{s.p.x.data(), s.p.v.data(), s.p.m.data(), s.p.rho.data(), s.p.T.data(), s.p.h.data(), h_factor};
     std::size_t surface = 0, inside = 0;
     double normal_inside = 0.0;
     for (std::size_t i = 0; i < s.p.size(); ++i) {
@@ -146,48 +145,4 @@ TEST_CASE("Shifting: smallest eigenvalue of symmetric 2x2 and 3x3 matrices", "[h
     const double a = 2.0 * c * c + 4.0 * s * s, b = 2.0 * s * s + 4.0 * c * c, o = (4.0 - 2.0) * c * s;
     CHECK(hydro::smallest_eigenvalue<3>({a, o, 0.0, o, b, 0.0, 0.0, 0.0, 1.0}) == Approx(1.0));
     CHECK(hydro::smallest_eigenvalue<3>({a, o, 0.0, o, b, 0.0, 0.0, 0.0, 3.0}) == Approx(2.0));
-}
-
-TEST_CASE("Shifting: the density change at a material interface is taken within the particle's own material",
-          "[hydro][shifting]") {
-    // Material 1 above y = 0.5 is twice as dense: each material's ρ is still linear, but across the
-    // interface ρ jumps by 1. δr·∇ρ must see only the particle's own material (an iron particle shifted
-    // towards silicate stays iron), so it is exact right up to the interface.
-    Scene s = lattice_scene(24, 0.3, false, 7);
-    for (std::size_t i = 0; i < s.p.size(); ++i) {
-        if (s.p.x[i][1] <= 0.5) continue;
-        s.p.material[i] = 1;
-        s.p.rho[i] += 1.0;
-        s.p.m[i] = s.dx * s.dx * s.p.rho[i];
-    }
-    const Shift out = shift(s, 0.05);
-    double worst = 0.0;
-    std::size_t near_interface = 0;
-    for (std::size_t i = 0; i < s.p.size(); ++i) {
-        if (!interior(s.p.x[i], 2.0 * s.p.h[i])) continue;
-        if (std::abs(s.p.x[i][1] - 0.5) < 2.0 * s.p.h[i]) ++near_interface;
-        const Vec<2>& d = out.d[i];
-        worst = std::max(worst, std::abs(out.drho[i] - (0.3 * d[0] - 0.2 * d[1])) / (1e-9 * s.dx));
-    }
-    CHECK(near_interface > 50);
-    CHECK(worst < 1.0);
-}
-
-TEST_CASE("Shifting: wall particles complete the support of every material's density gradient", "[hydro][shifting]") {
-    // Wall particles carry material −1 and the fluid's extrapolated ρ: leaving them out would cut the support
-    // of the particles next to a wall, and the gradient there would no longer be exact.
-    Scene s = lattice_scene(24, 0.3, false, 7);
-    for (std::size_t i = 0; i < s.p.size(); ++i)
-        if (s.p.x[i][1] < 0.25) s.p.material[i] = -1;
-    const Shift out = shift(s, 0.05);
-    double worst = 0.0;
-    std::size_t next_to_wall = 0;
-    for (std::size_t i = 0; i < s.p.size(); ++i) {
-        if (s.p.material[i] < 0 || !interior(s.p.x[i], 2.0 * s.p.h[i])) continue;
-        if (s.p.x[i][1] < 0.25 + 2.0 * s.p.h[i]) ++next_to_wall;
-        const Vec<2>& d = out.d[i];
-        worst = std::max(worst, std::abs(out.drho[i] - (0.3 * d[0] - 0.2 * d[1])) / (1e-9 * s.dx));
-    }
-    CHECK(next_to_wall > 50);
-    CHECK(worst < 1.0);
 }

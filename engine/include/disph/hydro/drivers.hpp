@@ -122,15 +122,14 @@ struct ShiftOutput {
 template <int Dim, class Kernel>
 void shifting_pass(const Particles<Dim>& p, const NeighborList<Dim>& nl, const Box<Dim>& box, double h_factor,
                    double scale_per_h, ShiftOutput<Dim> out) {
-    const ShiftView<Dim> f{p.x.data(), p.v.data(), p.m.data(), p.rho.data(), p.T.data(), p.h.data(), p.material.data(), h_factor};
+    const ShiftView<Dim> f{p.x.data(), p.v.data(), p.m.data(), p.rho.data(), p.T.data(), p.h.data(), h_factor};
     const auto n = static_cast<Index>(p.n_fluid);
 #pragma omp parallel for schedule(dynamic, parallel::heavy_chunk) if (parallel::split_heavy(n))
     for (Index i = 0; i < n; ++i) {
         const ShiftSums<Dim> s = shift_sums<Dim, Kernel>(i, nl.of(i), f, box);
         const Vec<Dim> d = shift_displacement<Dim>(s, scale_per_h * p.h[i], p.h[i] / h_factor);
         const Matrix<Dim> C = inverse_or_identity<Dim>(s.M);
-        const Matrix<Dim> C_own = inverse_or_identity<Dim>(s.M_own);
-        const Vec<Dim> grad_rho = matrix_times<Dim>(C_own.data(), s.grad_rho);
+        const Vec<Dim> grad_rho = matrix_times<Dim>(C.data(), s.grad_rho);
         const Vec<Dim> grad_T = matrix_times<Dim>(C.data(), s.grad_T);
         Vec<Dim> dv{};
         for (int a = 0; a < Dim; ++a) {

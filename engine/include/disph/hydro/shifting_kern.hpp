@@ -17,7 +17,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <span>
 
 namespace disph::hydro {
@@ -31,7 +30,6 @@ struct ShiftView {
     const double* rho;
     const double* T;
     const double* h;
-    const std::int32_t* material;  // ρ jumps at a material interface: its gradient is taken within i's material
     double h_factor;  // Δx_i = h_i / h_factor, the spacing of W(Δx_i) in the anti-clumping term
 };
 
@@ -40,8 +38,7 @@ struct ShiftSums {
     Vec<Dim> shift{};      // Σ_j [1 + R (W_ij/W(Δx_i))^n] ΔV_j ∇_iW_ij
     Vec<Dim> support{};    // Σ_j ΔV_j ∇_iW_ij: the gradient of the kernel sum, into the fluid at a surface
     Matrix<Dim> M{};       // −Σ_j ΔV_j x_ij ⊗ ∇_iW_ij
-    Matrix<Dim> M_own{};   // the same over the neighbours of i's material: the correction of grad_rho
-    Vec<Dim> grad_rho{};   // Σ_{j of i's material} (ρ_j − ρ_i) ΔV_j ∇_iW_ij, uncorrected
+    Vec<Dim> grad_rho{};   // Σ_j (ρ_j − ρ_i) ΔV_j ∇_iW_ij, uncorrected
     Vec<Dim> grad_T{};
     Matrix<Dim> grad_v{};  // (∇v)_ab = Σ_j (v_j − v_i)_a ΔV_j (∇_iW_ij)_b
 };
@@ -69,15 +66,12 @@ ShiftSums<Dim> shift_sums(Index i, std::span<const Index> js, const ShiftView<Di
         const double r2 = ratio * ratio;
         s.shift += grad * (dV * (1.0 + shifting_R * r2 * r2));
         s.support += grad * dV;
+        s.grad_rho += grad * ((f.rho[j] - f.rho[i]) * dV);
         s.grad_T += grad * ((f.T[j] - f.T[i]) * dV);
-        const bool own = f.material[j] == f.material[i] || f.material[j] < 0;  // walls (−1) complete every support
-        if (own) s.grad_rho += grad * ((f.rho[j] - f.rho[i]) * dV);
         const Vec<Dim> vji = f.v[j] - f.v[i];
         for (int a = 0; a < Dim; ++a)
             for (int b = 0; b < Dim; ++b) {
-                const double moment = dV * xij[a] * grad[b];
-                s.M[a * Dim + b] -= moment;
-                if (own) s.M_own[a * Dim + b] -= moment;
+                s.M[a * Dim + b] -= dV * xij[a] * grad[b];
                 s.grad_v[a * Dim + b] += vji[a] * dV * grad[b];
             }
     }
