@@ -497,36 +497,24 @@ WALL_MEASURES_TEXT = (
 # What a section's runs showed, printed under its heading: measured numbers, so revise them with the table.
 SECTION_NOTES = {
     "Walls: long runs of slow viscous flow": [
-        "Measured 2026-12-19 on the runs of the table below. No run put a fluid particle beyond a wall face, with "
-        "either numerics, and none stopped with `wall-penetration`; with the defaults the closest approach over the "
-        "snapshots is the clearance itself, 0.25 Δx. But of the long runs with the defaults only the seiche reaches "
-        "20 000 steps:",
+        "Measured 2026-12-20 on the runs of the table below. No run put a fluid particle beyond a wall face, with "
+        "either numerics, and none stopped with `wall-penetration`. With the defaults every long run reaches 20 000 "
+        "steps:",
         "",
-        "* The hexagonal lattice starts every row with one end particle 0.25 Δx from a wall across the rows "
-        "(alternately the lower and the upper x wall), at the default clearance: the first step stops 45 of them "
-        "in the diapir and 22 in the cavity; later a few per step (at most 4, 6 and 7 in the second half of the "
-        "diapir, cavity and seiche runs).",
-        "* With the defaults the mean pressure of a closed box falls steadily: the diapir's from 19.6 to 13.7 Pa in "
-        "14 800 steps, the seiche's from 43.1 to 34.7 Pa in 20 000 steps (19.6 and 42.5 Pa at the end with the old "
-        "numerics). The same diapir with only shifting off holds 19.4 Pa at step 6000 (17.2 Pa with it); with only "
-        "the gradient correction off it is at 18.5 Pa: particle shifting in a closed box does not keep the volume "
-        "Σ m/ρ at the box's. The diapir stops with `non-positive-pressure` at step 14 832 (t = 10.4 s): particle "
-        "263, of the light liquid, away from the walls at (0.21, 0.29) m at t = 10 s, falls from 9 Pa to 0 in its "
-        "last ~400 steps.",
-        "* The cavity's mean pressure falls with both numerics (from 10 Pa to 5.6 Pa by step 4628 with the defaults, "
-        "to 1.8 Pa by step 9856 with the old ones), and both stop with `non-positive-pressure` where the lid pulls "
-        "the liquid away from the upstream (x = 0) wall: the defaults at step 4628 (t = 3.05 s, particle 221 at "
-        "(0.021, 0.971) m), the old numerics at step 9856 (t = 6.25 s, particle 87).",
-        "* The liquid under a free surface is unstable at its surface with either numerics: started at rest with "
-        "the defaults its largest speed grows from 0 to 0.45 m/s in 2000 steps; with the start velocity (0.2 m/s) "
-        "it reaches 1.0 m/s in 2000 steps with the defaults, 1.1 m/s with the old numerics on the hexagonal lattice, "
-        "1.3 m/s without the gradient correction, 0.56 m/s without shifting and 0.97 m/s with a free-surface "
-        "boundary instead of the empty upper wall. The defaults stop at step 6685 with `eos-range` (ρ < 0 at "
-        "particle 18); the old numerics finish at max Mach 1.8, with 636 particles stopped at a wall in one step.",
-        "* With the old numerics (clearance 0) the guard never acted in the diapir and the seiche (closest approach "
-        "0.36 and 0.35 Δx), but in the cavity it stopped particles in 9153 of 9856 steps (up to 31 at once, some on "
-        "the face: closest approach 0) and under the free surface in 17 753 of 20 000 steps.",
-        "* With the old numerics the diapir hardly moves (largest speed 5e-3 m/s, against 4e-2 m/s with the "
+        "* The closed boxes keep their mean pressure (docs/physics.md, \"Closed containers keep their volume\"): over "
+        "20 000 steps the diapir's goes from 19.6 to 19.9 Pa, the cavity's from 10.0 to 10.0 Pa and the seiche's from "
+        "43.2 to 43.2 Pa. Before that rule the diapir's fell to 13.7 Pa and it stopped with `non-positive-pressure` at "
+        "step 14 832, the seiche's fell to 34.7 Pa, and the cavity stopped at step 4628 with the defaults and at 9856 "
+        "with the old numerics (which now finish as well, at 10.15 Pa).",
+        "* The liquid under an empty space in the closed box (the slosh) was unstable at its surface with either "
+        "numerics, and the defaults stopped with `eos-range` (ρ < 0) at step 6685: the surface particles were "
+        "stretched below the pressure floor. With the density held at the floor's (docs/physics.md, \"Free surface "
+        "and p ≤ 0\") both numerics finish at max Mach 0.015; the mean pressure goes from 2473 to 2457 Pa with the "
+        "defaults and from 2463 to 3191 Pa with the old numerics.",
+        "* The guard: with the defaults it stops at most one particle in a step (the cavity in 306 of 20 000 steps, "
+        "the slosh in 11); with the old numerics (clearance 0) it stops up to 37 at once in the cavity, in 19 317 of "
+        "20 000 steps, some on the face (closest approach 0).",
+        "* With the old numerics the diapir hardly moves (largest speed 1e-2 m/s, against 5e-2 m/s with the "
         "defaults): the square lattice's shear stiffness holds the Rayleigh–Taylor growth back (docs/rti.md).",
         "* The seiche with the defaults has a start transient: one particle reaches 0.78 m/s at step 12 (the start "
         "velocity is at most 0.1 m/s), hence its max Mach 0.037."],
