@@ -23,27 +23,22 @@ std::string Metrics::render(const Health& health, const std::map<std::string, st
     for (const auto& [state, n] : health.jobs) os << "disph_jobs{state=\"" << state << "\"} " << n << "\n";
     os << "# HELP disph_jobs_failed Failed jobs in the store by reason.\n# TYPE disph_jobs_failed gauge\n";
     for (const auto& [reason, n] : failed_by_reason) os << "disph_jobs_failed{reason=\"" << reason << "\"} " << n << "\n";
-    os << "# HELP disph_workers_alive Job worker threads running.\n# TYPE disph_workers_alive gauge\n"
-       << "disph_workers_alive " << health.workers_alive.value_or(0) << "\n";
-    os << "# HELP disph_workers_busy Job workers running a job.\n# TYPE disph_workers_busy gauge\n"
-       << "disph_workers_busy " << health.workers_busy.value_or(0) << "\n";
-    os << "# HELP disph_queue_wait_seconds The longest an accepted job has waited (0: none waits).\n"
-          "# TYPE disph_queue_wait_seconds gauge\n"
-       << "disph_queue_wait_seconds " << health.queue_wait_seconds.value_or(0.0) << "\n";
-    os << "# HELP disph_queue_stuck 1 when an accepted job has waited past health.queue_wait_seconds while a worker is idle.\n"
-          "# TYPE disph_queue_stuck gauge\n"
-       << "disph_queue_stuck " << (health.queue_stuck ? 1 : 0) << "\n";
-    os << "# HELP disph_job_progress_age_seconds The longest a running job has reported no progress (0: none runs).\n"
-          "# TYPE disph_job_progress_age_seconds gauge\n"
-       << "disph_job_progress_age_seconds " << health.progress_age_seconds.value_or(0.0) << "\n";
-    os << "# HELP disph_job_stalled 1 when a running job has reported no progress for health.progress_seconds.\n"
-          "# TYPE disph_job_stalled gauge\n"
-       << "disph_job_stalled " << (health.job_stalled ? 1 : 0) << "\n";
+    const auto gauge = [&os](const char* name, const char* help, auto value) {
+        os << "# HELP " << name << ' ' << help << "\n# TYPE " << name << " gauge\n" << name << ' ' << value << "\n";
+    };
+    gauge("disph_workers_alive", "Job worker threads running.", health.workers_alive.value_or(0));
+    gauge("disph_workers_busy", "Job workers running a job.", health.workers_busy.value_or(0));
+    gauge("disph_queue_wait_seconds", "The longest an accepted job has waited (0: none waits).",
+          health.queue_wait_seconds.value_or(0.0));
+    gauge("disph_queue_stuck", "1 when an accepted job has waited past health.queue_wait_seconds while a worker is idle.",
+          health.queue_stuck ? 1 : 0);
+    gauge("disph_job_progress_age_seconds", "The longest a running job has reported no progress (0: none runs).",
+          health.progress_age_seconds.value_or(0.0));
+    gauge("disph_job_stalled", "1 when a running job has reported no progress for health.progress_seconds.",
+          health.job_stalled ? 1 : 0);
     if (health.disk_free_bytes)
-        os << "# HELP disph_disk_free_bytes Free bytes in the data directory's file system.\n# TYPE disph_disk_free_bytes gauge\n"
-           << "disph_disk_free_bytes " << *health.disk_free_bytes << "\n";
-    os << "# HELP disph_healthy 1 when /healthz is ok, 0 when degraded.\n# TYPE disph_healthy gauge\n"
-       << "disph_healthy " << (health.problems.empty() ? 1 : 0) << "\n";
+        gauge("disph_disk_free_bytes", "Free bytes in the data directory's file system.", *health.disk_free_bytes);
+    gauge("disph_healthy", "1 when /healthz is ok, 0 when degraded.", health.problems.empty() ? 1 : 0);
     os << "# HELP disph_http_requests_total HTTP requests answered, by status code.\n# TYPE disph_http_requests_total counter\n";
     for (const auto& [status, n] : by_status_) os << "disph_http_requests_total{code=\"" << status << "\"} " << n << "\n";
     os << "# HELP disph_http_request_duration_seconds Time from the request header to the response handed to the socket.\n"

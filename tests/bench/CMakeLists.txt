@@ -61,19 +61,22 @@ disph_flow_test(tgv_re100 tgv-re100 64 --check error -0.05 0.05 --check rebound 
 # must be that of the same operators at low pressure, 2.6e-3 at 20 (docs/verification-viscous.md); 1e-2 admits
 # four times that. Measured today: 0.21 (default numerics), 0.026 (gradient correction). No particle may cross
 # a wall.
-# With the default numerics (shifting on): 0.130, which misses the 1e-2 target (without shifting 0.056, and on the
-# square lattice without shifting 0.026: the shifting next to the walls drives transverse motion, vy_rms 0.46 v_max).
-# The bound is the measured value, so that the test fails if it gets worse.
-disph_flow_test(poiseuille_pb1e3 poiseuille-pb1e3 20 --check error 0 0.13 --check penetration_dx 0 0)
+# With the default numerics (shifting on): 0.0997 (0.130 before closed boxes kept their volume), which misses the
+# 1e-2 target (without shifting 0.056, and on the square lattice without shifting 0.026: the shifting next to the
+# walls drives transverse motion, vy_rms 0.096 v_max; 0.093 at 40 across, not converging). The bound is the
+# measured value, so that the test fails if it gets worse.
+disph_flow_test(poiseuille_pb1e3 poiseuille-pb1e3 20 --check error 0 0.10 --check penetration_dx 0 0)
 # Lid-driven cavity at Re 100, 20^2, to t = 15 s: the run must finish with no particle beyond a wall, and the
 # centreline velocities must be within 0.05 U (RMS over the 30 interior points of Ghia et al. 1982) — a sixth
 # of what a fluid at rest scores (0.308), i.e. the lid must drive the vortex. Not from a measured convergence:
 # no label finishes with a flowing fluid today. Measured: the default numerics stop with eos-range at t = 12.8 s
 # after a particle crossed the lid (0.69 dx beyond it at t = 12 s); SSPH finishes at rest (0.308).
-# With the default numerics the run finishes with no particle beyond a wall, but the centreline error is 0.381
-# (target 0.05; a fluid at rest scores 0.308): the flow next to the lid is noisy (unsteadiness 0.48). The bound is
-# the measured value, so that the test fails if it gets worse.
-disph_flow_test(cavity_re100 cavity-re100 20 --check error 0 0.39 --check penetration_dx 0 0)
+# With the default numerics the run finishes with no particle beyond a wall, but the centreline error is 0.314
+# (0.381 before closed boxes kept their volume; target 0.05; a fluid at rest scores 0.308): the flow next to the
+# lid is noisy (unsteadiness 0.21), and a few particles at the upstream lid corner are torn open to rho ~ 0 (the
+# Tait liquid with p_b > B keeps p >= p_b - B there). The bound is the measured value, so that the test fails if
+# it gets worse.
+disph_flow_test(cavity_re100 cavity-re100 20 --check error 0 0.32 --check penetration_dx 0 0)
 # Standing gravity wave, k d = pi/2, k A = 0.031, 20 particles over the depth: the frequency must be within 3 % of
 # linear theory (omega^2 = g k tanh(k d)). The nonlinear correction is of order (k A)^2 = 0.1 %; two other
 # discretisations of the same scene converge to linear theory: SSPH -4.7 % / -1.6 % (10 / 20 over the depth,
@@ -84,12 +87,12 @@ disph_flow_test(standing_wave standing-wave 20 --check error -0.03 0.03)
 # (T <= 3.35), must lie between 0.1 a behind and 0.5 a ahead of them. Behind: the experiment's front is slowed by
 # the removal of the gate, an inviscid model's cannot lag it by more than the figure-reading accuracy; ahead:
 # computations run ahead of it (Koshizuka & Oka's own MPS front is about 0.35 a ahead at T = 2), 0.5 a admits
-# that. Measured: SSPH +0.23 (20); the default numerics -0.29 (20) and -0.32 (40), not closing with resolution.
-# With the default numerics the run stops with eos-range (a negative density, particle 238) before the surge has
-# crossed the tank; with /numerics/shifting=false it finishes 0.36 a behind the experiments. Not a check of the
-# default suite (label known-failure, excluded by scripts/test) until the stop is understood.
+# that. Measured: SSPH +0.23 (20); the numerics before today's defaults -0.29 (20) and -0.32 (40).
+# The continuity schemes used to let the liquid along the back wall stretch without limit (the release's
+# rarefaction reflected there asks for tension, and the pressure floor refuses it): the default numerics stopped
+# with a negative density before the surge crossed the tank. With the density held at the floor's (docs/physics.md,
+# "Free surface and p <= 0") the default numerics measure +0.114 (20) and +0.099 (40).
 disph_flow_test(dam_break dam-break 20 --check error -0.1 0.5)
-set_tests_properties(verification.flows_dam_break PROPERTIES LABELS "verification;flows;known-failure")
 # The measuring parts of bench/flows on synthetic data with known answers (reference tables, series solution,
 # surface mode, interpolation, fits, the results table's keys); no disph-run, about a second.
 add_test(NAME bench.flows_analysis COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_flows_analysis.py)

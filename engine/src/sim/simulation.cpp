@@ -110,7 +110,7 @@ Simulation<Dim>::Simulation(const Scenario& sc, Particles<Dim> particles, bool r
         }
     }
     check_walls();
-    if (continuity_density()) closed_volume_ = closed_domain_volume(sc_, box_, fluid_volume());
+    if (shifts_density()) closed_volume_ = closed_domain_volume(sc_, box_, fluid_volume());
     if (restart) {
         thermal_integrated_ = thermal_energy();  // unless the snapshot's ledger is resumed (runner.cpp)
         return;

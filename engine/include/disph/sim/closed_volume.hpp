@@ -1,8 +1,8 @@
 // A fluid that fills a domain closed on every side (walls or periodic axes) keeps the domain's volume for
 // all time, so Σ m_i/ρ_i of the continuity schemes is an invariant of the continuum (docs/physics.md,
-// "Closed containers keep their volume"). The discrete continuity equation keeps it only to the accuracy of
-// its kernel sums, and drifts steadily once particles also move other than with the flow (particle shifting),
-// so after every step one common factor on all densities holds the sum at its initial value.
+// "Closed containers keep their volume"). The discrete continuity equation keeps it to the accuracy of its
+// kernel sums while particles move with the flow, but drifts steadily once they are also shifted, so with
+// particle shifting one common factor on all densities holds the sum at its initial value after every step.
 #pragma once
 
 #include "disph/core/box.hpp"
