@@ -54,7 +54,7 @@ endfunction()
 # 64^2 (Re 10 at 128^2: 0.001, both checks pass).
 disph_flow_test(tgv_re10 tgv-re10 64 --check error -0.05 0.05 --check rebound 0 0.01)
 # With the default numerics (hexagonal lattice, gradient correction, shifting) at 64^2: rate -1.2 % / rebound 0
-# (Re 10), -4.0 % / 0.0387 (Re 100). The Re 100 rebound misses the 1 % target: its bound is the measured value,
+# (Re 10), +0.4 % / 0.0387 (Re 100). The Re 100 rebound misses the 1 % target: its bound is the measured value,
 # so that the test fails if it gets worse.
 disph_flow_test(tgv_re100 tgv-re100 64 --check error -0.05 0.05 --check rebound 0 0.039)
 # Poiseuille flow under p_b = 1e3 rho v_max^2/2, 20 across: the exact flow does not depend on p_b, so the error
