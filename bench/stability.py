@@ -504,8 +504,9 @@ SECTION_NOTES = {
         "* The closed boxes keep their mean pressure (docs/physics.md, \"Closed containers keep their volume\"): over "
         "20 000 steps the diapir's goes from 19.6 to 19.9 Pa, the cavity's from 10.0 to 10.0 Pa and the seiche's from "
         "43.2 to 43.2 Pa. Before that rule the diapir's fell to 13.7 Pa and it stopped with `non-positive-pressure` at "
-        "step 14 832, the seiche's fell to 34.7 Pa, and the cavity stopped at step 4628 with the defaults and at 9856 "
-        "with the old numerics (which now finish as well, at 10.15 Pa).",
+        "step 14 832, the seiche's fell to 34.7 Pa, and the cavity stopped at step 4628. The rule acts only with "
+        "shifting: the old numerics' cavity still loses pressure (10 to 1.8 Pa) and stops with "
+        "`non-positive-pressure` at step 9856, where the lid pulls the liquid away from the upstream wall.",
         "* The liquid under an empty space in the closed box (the slosh) was unstable at its surface with either "
         "numerics, and the defaults stopped with `eos-range` (ρ < 0) at step 6685: the surface particles were "
         "stretched below the pressure floor. With the density held at the floor's (docs/physics.md, \"Free surface "
