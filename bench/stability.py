@@ -513,8 +513,8 @@ SECTION_NOTES = {
         "and p ≤ 0\") both numerics finish at max Mach 0.015; the mean pressure goes from 2473 to 2457 Pa with the "
         "defaults and from 2463 to 3191 Pa with the old numerics.",
         "* The guard: with the defaults it stops at most one particle in a step (the cavity in 306 of 20 000 steps, "
-        "the slosh in 11); with the old numerics (clearance 0) it stops up to 37 at once in the cavity, in 19 317 of "
-        "20 000 steps, some on the face (closest approach 0).",
+        "the slosh in 11); with the old numerics (clearance 0) it stops up to 31 at once in the cavity, in 9153 of its "
+        "9856 steps, some on the face (closest approach 0).",
         "* With the old numerics the diapir hardly moves (largest speed 1e-2 m/s, against 5e-2 m/s with the "
         "defaults): the square lattice's shear stiffness holds the Rayleigh–Taylor growth back (docs/rti.md).",
         "* The seiche with the defaults has a start transient: one particle reaches 0.78 m/s at step 12 (the start "
