@@ -171,8 +171,9 @@ class Run {
 
     // The diagnostics rows up to this step reach the file before the snapshot does: a restart from it
     // (after a kill at any point) finds every row it continues from.
-    void write_snapshot(const Simulation<Dim>& sim, int index, std::ofstream& diag) {
+    void write_snapshot(Simulation<Dim>& sim, int index, std::ofstream& diag) {
         diag.flush();
+        sim.fill_internal_energy();
         if (!diag) throw std::runtime_error((opt_.out_dir / "diagnostics.csv").string() + ": cannot write");
         io::SnapshotInfo info;
         info.time = sim.time();

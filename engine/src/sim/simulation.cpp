@@ -516,6 +516,14 @@ double Simulation<Dim>::thermal_energy() const {
 }
 
 template <int Dim>
+void Simulation<Dim>::fill_internal_energy() {
+    const auto n = static_cast<Index>(p_.n_fluid);
+#pragma omp parallel for schedule(dynamic, parallel::light_chunk) if (parallel::split_heavy(n))
+    for (Index i = 0; i < n; ++i)
+        p_.u[i] = materials_[static_cast<std::size_t>(p_.material[i])].eos->internal_energy(p_.rho[i], p_.T[i]);
+}
+
+template <int Dim>
 TimeStep Simulation<Dim>::next_timestep(double t_next, Limiter clip_reason) const {
     DiffusionLimits diff = diffusion_factors(sc_, Dim);
     diff.eta = sc_.physics.viscosity ? eta_.data() : nullptr;

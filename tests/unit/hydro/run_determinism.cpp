@@ -5,6 +5,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <filesystem>
 
 #include <unistd.h>
@@ -132,4 +133,25 @@ TEST_CASE("A cancelled run stops with a checkpoint from which a restart ends bit
     REQUIRE(b.steps == a.steps);
     require_identical(io::read_snapshot<2>(a.snapshots.back()), io::read_snapshot<2>(b.snapshots.back()));
     fs::remove_all(root);
+}
+
+TEST_CASE("Snapshots carry the EOS specific internal energy of every fluid particle", "[hydro][io]") {
+    // T is the state variable; u = u(ρ, T) of the particle's EOS goes into /PartType0/InternalEnergy.
+    const Scenario sc = moving_box("disph-smoothed");
+    const fs::path dir = fs::temp_directory_path() / ("disph-u-" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    RunOptions opt;
+    opt.out_dir = dir;
+    opt.threads = 1;
+    REQUIRE(run_scenario(sc, opt).ok());
+    const Particles<2> p = io::read_snapshot<2>(dir / "snapshot_0002.hdf5");
+    const auto eos = make_materials(sc);
+    double worst = 0.0;
+    for (std::size_t i = 0; i < p.n_fluid; ++i) {
+        const double u = eos[static_cast<std::size_t>(p.material[i])]->internal_energy(p.rho[i], p.T[i]);
+        REQUIRE(u != 0.0);
+        worst = std::max(worst, std::abs(p.u[i] - u) / std::abs(u));
+    }
+    CHECK(worst < 1e-15);
+    fs::remove_all(dir);
 }

@@ -62,6 +62,8 @@ class Simulation {
     // Σ m/ρ that a fluid filling a closed domain keeps (sim/closed_volume.hpp), 0 where it does not apply;
     // stored in snapshots so that a restart holds the same value.
     double closed_volume() const { return closed_volume_; }
+    // Particles::u = u(ρ_i, T_i) from the EOS for every fluid particle (T is the state; u is written to snapshots).
+    void fill_internal_energy();
     void resume_closed_volume(double v) {
         if (closed_volume_ > 0.0) closed_volume_ = v;
     }
