@@ -79,6 +79,10 @@ def costly_specs():
     srv = Server(fresh("costly-specs"), "--config", write_config("costly-specs", {"limits": {"max_memory_bytes": 150_000_000}}))
     tall = tiny_spec()
     tall["domain"]["max"] = [1000, 5e10]     # the fluid fills the bottom 1000 m; walls close the top at 5e10 m
+    # and run up both sides: wall particles exist only in the layers behind the faces, so it is the side walls
+    # (5e8 rows of 3 layers each) that make this scene too large, and the check must say so without placing them.
+    side = {"type": "wall", "velocity": "no-slip", "thermal": "adiabatic"}
+    tall["boundaries"]["x"] = {"lower": side, "upper": side}
     tall["regions"][0]["shape"] = {"type": "box", "min": [0, 0], "max": [1000, 1000]}
     answers = []
 

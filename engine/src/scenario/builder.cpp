@@ -25,13 +25,6 @@ std::array<double, 3> xyz(const Vec<Dim>& p) {
     return a;
 }
 
-template <int Dim>
-Vec<Dim> vec(const std::array<double, 3>& a) {
-    Vec<Dim> v;
-    for (int k = 0; k < Dim; ++k) v[k] = a[static_cast<std::size_t>(k)];
-    return v;
-}
-
 std::string fmt(double v) {
     std::ostringstream os;
     os.precision(8);
@@ -55,14 +48,13 @@ class RegionShape {
     RegionShape(const Scenario& s, const RegionSpec& r)
         : spec_(r.shape), bottom_(r.shape.bottom, Dim, Dim - 1), top_(r.shape.top, Dim, Dim - 1), stretch_(region_stretch(s, r)) {
         const Vec<Dim> dmin = vec<Dim>(s.domain_min), dmax = vec<Dim>(s.domain_max);
+        origin_ = vec<Dim>(region_anchor(s, r));
         switch (spec_.type) {
-            case ShapeSpec::Type::box: lo_ = origin_ = vec<Dim>(spec_.min); hi_ = vec<Dim>(spec_.max); break;
-            case ShapeSpec::Type::layer: lo_ = origin_ = dmin; hi_ = dmax; break;
+            case ShapeSpec::Type::box: lo_ = vec<Dim>(spec_.min); hi_ = vec<Dim>(spec_.max); break;
+            case ShapeSpec::Type::layer: lo_ = dmin; hi_ = dmax; break;
             case ShapeSpec::Type::sphere:
-                // Anchored a whole number of lattice periods below the centre, so a cubic disk is symmetric about it.
                 for (int k = 0; k < Dim; ++k) {
-                    const double c = spec_.center[static_cast<std::size_t>(k)], period = lattice_period(Dim, r.lattice, r.spacing, k);
-                    origin_[k] = c - std::ceil(spec_.radius / period) * period;
+                    const double c = spec_.center[static_cast<std::size_t>(k)];
                     lo_[k] = std::max(c - spec_.radius, dmin[k]);
                     hi_[k] = std::min(c + spec_.radius, dmax[k]);
                 }

@@ -20,21 +20,6 @@ double hex_step(int axis, double dx) { return axis == 0 ? dx : axis == 1 ? 0.5 *
 // The face-centred lattice is the cubic one of step dx/sqrt(2) with the points of odd index sum left out.
 double fc_step(double dx) { return dx / std::sqrt(2.0); }
 
-
-bool odd(long i) { return (i % 2 + 2) % 2 == 1; }
-
-template <int Dim>
-bool inside(const Vec<Dim>& p, const Vec<Dim>& lo, const Vec<Dim>& hi) {
-    for (int k = 0; k < Dim; ++k)
-        if (p[k] < lo[k] || p[k] >= hi[k]) return false;
-    return true;
-}
-
-// Index range [first, last] of steps whose points (origin + (i + offset) step, offset in [0, 1.5)) may fall in [lo, hi).
-std::pair<long, long> index_range(double origin, double step, double lo, double hi) {
-    return {static_cast<long>(std::floor((lo - origin) / step)) - 2, static_cast<long>(std::ceil((hi - origin) / step)) + 1};
-}
-
 }  // namespace
 
 double lattice_step(Lattice lattice, int axis, double dx) {
@@ -92,6 +77,23 @@ LatticeStretch region_stretch(const Scenario& s, const RegionSpec& r) {
     return stretch;
 }
 
+std::array<double, 3> region_anchor(const Scenario& s, const RegionSpec& r) {
+    switch (r.shape.type) {
+        case ShapeSpec::Type::box: return r.shape.min;
+        case ShapeSpec::Type::layer: return s.domain_min;
+        case ShapeSpec::Type::sphere: {
+            std::array<double, 3> a{};
+            for (int k = 0; k < s.dimension; ++k) {
+                const auto K = static_cast<std::size_t>(k);
+                const double period = lattice_period(s.dimension, r.lattice, r.spacing, k);
+                a[K] = r.shape.center[K] - std::ceil(r.shape.radius / period) * period;
+            }
+            return a;
+        }
+    }
+    return s.domain_min;
+}
+
 double tiling_stretch(double length, double period) {
     const double n = std::max(1.0, std::round(length / period));
     return length / (n * period);
@@ -100,35 +102,8 @@ double tiling_stretch(double length, double period) {
 template <int Dim>
 std::vector<Vec<Dim>> lattice_points(Lattice lattice, double dx, const Vec<Dim>& origin, const Vec<Dim>& lo,
                                      const Vec<Dim>& hi, const LatticeStretch& stretch) {
-    if (!(dx > 0.0)) throw std::invalid_argument("lattice_points: spacing must be positive");
     std::vector<Vec<Dim>> points;
-    std::array<std::pair<long, long>, 3> range{};
-    for (int k = 0; k < Dim; ++k) {
-        const double step = lattice_step(lattice, k, dx) * stretch[static_cast<std::size_t>(k)];
-        range[static_cast<std::size_t>(k)] = index_range(origin[k], step, lo[k], hi[k]);
-    }
-    const auto [l0, l1] = Dim == 3 ? range[2] : std::pair<long, long>{0, 0};
-    for (long l = l0; l <= l1; ++l) {
-        for (long j = range[1].first; j <= range[1].second; ++j) {
-            for (long i = range[0].first; i <= range[0].second; ++i) {
-                Vec<Dim> p = origin;
-                if (lattice != Lattice::hexagonal) {
-                    if (lattice == Lattice::face_centred && odd(i + j + l)) continue;
-                    const double step = lattice_step(lattice, 0, dx);
-                    p[0] += (static_cast<double>(i) + 0.5) * step;
-                    p[1] += (static_cast<double>(j) + 0.5) * step;
-                    if constexpr (Dim == 3) p[2] += (static_cast<double>(l) + 0.5) * step;
-                } else {
-                    const double dy = hex_step(1, dx) * stretch[1];
-                    const bool b_layer = Dim == 3 && odd(l);  // hcp: B layers sit over the centroids of A triangles
-                    p[0] += (static_cast<double>(i) + (odd(j) ? 0.75 : 0.25) + (b_layer ? 0.5 : 0.0)) * dx;
-                    p[1] += (static_cast<double>(j) + 0.5 + (b_layer ? 1.0 / 3.0 : 0.0)) * dy;
-                    if constexpr (Dim == 3) p[2] += (static_cast<double>(l) + 0.5) * hex_step(2, dx) * stretch[2];
-                }
-                if (inside(p, lo, hi)) points.push_back(p);
-            }
-        }
-    }
+    for_each_lattice_point<Dim>(lattice, dx, origin, lo, hi, stretch, [&](const Vec<Dim>& p) { points.push_back(p); });
     return points;
 }
 

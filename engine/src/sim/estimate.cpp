@@ -2,12 +2,14 @@
 // model does the rest.
 #include "disph/sim/estimate.hpp"
 
+
 #include "disph/kernels/kernel.hpp"
 #include "disph/neighbors/neighbor_list.hpp"
 #include "disph/parallel/thread_count.hpp"
 #include "disph/scenario/builder.hpp"
 #include "disph/scenario/expression.hpp"
 #include "disph/scenario/lattice.hpp"
+#include "disph/scenario/wall_lattice.hpp"
 #include "disph/sim/cost_model_text.hpp"
 #include "disph/sim/runner.hpp"
 #include "disph/sim/simulation.hpp"
@@ -164,31 +166,15 @@ double fluid_bound(const Scenario& sc) {
     return n;
 }
 
-// build_walls' lattice of the smallest region spacing over the domain, extended on each wall side by the
-// side's layers (default: enough for the kernel support 2 h_max): {points visited, points beyond a wall}.
-std::pair<double, double> wall_lattice(const Scenario& sc) {
+// The wall particles build_walls places ({points visited, points placed}; docs/physics.md, "Walls continue the
+// fluid's lattice"): counted one by one (a few ns each) unless the visits alone exceed `count_limit`, in which
+// case the visits stand for both (the caller refuses such a scene on the visits).
+std::pair<double, double> wall_size(const Scenario& sc) {
+    constexpr double count_limit = 1e8;
     if (sc.regions.empty()) return {0.0, 0.0};
-    double dx = std::numeric_limits<double>::infinity(), h_max = 0.0;
-    for (const auto& r : sc.regions) {
-        dx = std::min(dx, r.spacing);
-        const double mean_spacing = std::pow(lattice_volume(sc.dimension, r.lattice, r.spacing), 1.0 / sc.dimension);
-        h_max = std::max(h_max, sc.numerics.h_factor * mean_spacing);
-    }
-    const double auto_layers = std::ceil(2.0 * h_max / dx - 1e-9);
-    auto layers = [&](const SideSpec& s) {
-        return s.type != SideSpec::Type::wall ? 0.0 : s.layers > 0 ? static_cast<double>(s.layers) : auto_layers;
-    };
-    double extended = 1.0, inside = 1.0;
-    bool any_wall = false;
-    for (int k = 0; k < sc.dimension; ++k) {
-        const auto K = static_cast<std::size_t>(k);
-        const auto& b = sc.boundaries[K];
-        const double cells = std::round((sc.domain_max[K] - sc.domain_min[K]) / dx);
-        inside *= cells;
-        extended *= cells + layers(b.lower) + layers(b.upper);
-        any_wall = any_wall || layers(b.lower) > 0.0 || layers(b.upper) > 0.0;
-    }
-    return any_wall ? std::pair{extended, extended - inside} : std::pair{0.0, 0.0};
+    const WallLattice w = wall_lattice(sc);
+    const double visited = wall_points_visited(sc, w);
+    return {visited, visited > count_limit ? visited : wall_point_count(sc, w)};
 }
 
 // The cost model's steps, time and memory for the counts, features and dt already in `e`.
@@ -220,7 +206,7 @@ void predict(Estimate& e, const Scenario& sc, int threads) {
 SizeBound bound_size(const Scenario& sc) {
     SizeBound b;
     b.fluid = fluid_bound(sc);
-    std::tie(b.wall_lattice, b.wall) = wall_lattice(sc);
+    std::tie(b.wall_lattice, b.wall) = wall_size(sc);
     // h = h_factor × the spacing per particle, so a ball of radius 2 (1 + skin) h holds this many points
     // of any lattice (the estimate counts 92 in 3-D and 24 in 2-D at h_factor 1.3, skin 0.1).
     const double radius = 2.0 * (1.0 + sc.numerics.neighbor_skin) * sc.numerics.h_factor;

@@ -5,6 +5,7 @@
 #include "disph/kernels/kernel.hpp"
 #include "disph/neighbors/neighbor_list.hpp"
 #include "disph/parallel/loops.hpp"
+#include "disph/scenario/wall_lattice.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -13,16 +14,6 @@
 
 namespace disph {
 namespace {
-
-double wall_spacing(const Scenario& sc, const std::vector<double>& h) {
-    if (!sc.regions.empty()) {
-        double dx = std::numeric_limits<double>::infinity();
-        for (const auto& r : sc.regions) dx = std::min(dx, r.spacing);
-        return dx;
-    }
-    const double hmin = h.empty() ? 0.0 : *std::min_element(h.begin(), h.end());
-    return hmin / sc.numerics.h_factor;
-}
 
 // Calls f(kernel, k, w, marker neighbours) for every wall particle k (particle index w), in parallel.
 template <int Dim, class F>
@@ -49,70 +40,50 @@ WallSet<Dim> build_walls(const Scenario& sc, const Box<Dim>& box, Particles<Dim>
     if (!any) return walls;
 
     const std::size_t n_fluid = p.n_fluid;
-    const double dx = wall_spacing(sc, p.h);
-    const double h_max = *std::max_element(p.h.begin(), p.h.begin() + static_cast<std::ptrdiff_t>(n_fluid));
-    walls.spacing = dx;
-
-    // Lattice over the domain extended by `layers` spacings on every wall side; keep points beyond a wall.
-    std::array<int, Dim> lo_layers{}, hi_layers{}, count{};
-    for (int k = 0; k < Dim; ++k) {
-        const int auto_layers = static_cast<int>(std::ceil(2.0 * h_max / dx - 1e-9));
-        auto layers_of = [&](const SideSpec* s) { return s ? (s->layers > 0 ? s->layers : auto_layers) : 0; };
-        lo_layers[k] = layers_of(wall_side[k][0]);
-        hi_layers[k] = layers_of(wall_side[k][1]);
-        const double cells = box.length(k) / dx;
-        count[k] = static_cast<int>(std::llround(cells));
-        if (box.periodic[k] && std::abs(cells - count[k]) > 1e-6 * cells)
-            throw SpecError("/domain", "the period along axis " + std::to_string(k) +
-                                           " must be a multiple of the wall spacing " + std::to_string(dx));
-    }
-    std::array<int, Dim> idx{};
-    for (int k = 0; k < Dim; ++k) idx[k] = -lo_layers[k];
+    const auto fluid_h = std::span(p.h).first(n_fluid);
+    const double h_min = fluid_h.empty() ? 0.0 : *std::min_element(fluid_h.begin(), fluid_h.end());
+    const double h_max = fluid_h.empty() ? 0.0 : *std::max_element(fluid_h.begin(), fluid_h.end());
+    const WallLattice lattice = wall_lattice(sc, h_min / sc.numerics.h_factor, h_max);
+    walls.spacing = lattice.spacing;
+    const double h_wall = sc.numerics.h_factor * lattice.mean_spacing(Dim);
     std::uint64_t next_id = n_fluid;
-    while (true) {
-        Vec<Dim> x{};
-        Vec<Dim> offset{};
+    for (const Vec<Dim>& x : wall_points<Dim>(sc, lattice)) {
+        // The marker is the mirror image through every face the point lies behind (docs/method.md §3.4).
+        // Behind several faces (an edge or a corner) the particle moves along all of them: a velocity component
+        // normal to one of its faces is zero, the others are the mean of its faces' (a lid's speed must not
+        // push into the side wall it meets). The last face gives the slip and thermal conditions.
+        Vec<Dim> offset{}, vw{};
         std::array<bool, Dim> beyond{};
-        bool outside = false;
         const SideSpec* side = nullptr;
+        int faces = 0;
         for (int k = 0; k < Dim; ++k) {
-            // Layers sit at Δx/2, 3Δx/2, ... behind each face (docs/method.md §3.4).
-            x[k] = idx[k] < count[k] ? box.lo[k] + (idx[k] + 0.5) * dx : box.hi[k] + (idx[k] - count[k] + 0.5) * dx;
-            if (idx[k] < 0 || idx[k] >= count[k]) {
-                const bool lower = idx[k] < 0;
-                const double d = lower ? box.lo[k] - x[k] : x[k] - box.hi[k];  // distance behind the wall
-                offset[k] = 2.0 * d * (lower ? -1.0 : 1.0);                     // 2 d n, n out of the fluid
-                beyond[k] = true;
-                outside = true;
-                side = wall_side[k][lower ? 0 : 1];
-            }
+            const bool lower = x[k] < box.lo[k], upper = x[k] >= box.hi[k];
+            if (!lower && !upper) continue;
+            const double d = lower ? box.lo[k] - x[k] : x[k] - box.hi[k];  // distance behind the face
+            offset[k] = 2.0 * d * (lower ? -1.0 : 1.0);                     // 2 d n, n out of the fluid
+            beyond[k] = true;
+            side = wall_side[k][lower ? 0 : 1];
+            for (int a = 0; a < Dim; ++a) vw[a] += side->wall_velocity[a];
+            ++faces;
         }
-        if (outside) {
-            Vec<Dim> marker = x - offset;
-            Vec<Dim> vw{};
-            for (int k = 0; k < Dim; ++k) vw[k] = side->wall_velocity[k];
-            walls.marker.push_back(marker);
-            walls.mirror_offset.push_back(offset);
-            walls.normal_axis.push_back(beyond);
-            walls.wall_velocity.push_back(vw);
-            walls.no_slip.push_back(side->velocity == SideSpec::Velocity::no_slip);
-            walls.isothermal.push_back(side->thermal == SideSpec::Thermal::isothermal);
-            walls.wall_temperature.push_back(side->temperature);
-            const std::size_t w = p.size();
-            p.resize(w + 1);
-            p.x[w] = x;
-            p.v[w] = vw;
-            p.h[w] = sc.numerics.h_factor * dx;
-            p.id[w] = next_id++;
-            p.material[w] = -1;
-            p.balsara[w] = 1.0;
-        }
-        int k = 0;
-        for (; k < Dim; ++k) {
-            if (++idx[k] < count[k] + hi_layers[k]) break;
-            idx[k] = -lo_layers[k];
-        }
-        if (k == Dim) break;
+        vw *= 1.0 / faces;
+        for (int k = 0; k < Dim; ++k)
+            if (beyond[k]) vw[k] = 0.0;
+        walls.marker.push_back(x - offset);
+        walls.mirror_offset.push_back(offset);
+        walls.normal_axis.push_back(beyond);
+        walls.wall_velocity.push_back(vw);
+        walls.no_slip.push_back(side->velocity == SideSpec::Velocity::no_slip);
+        walls.isothermal.push_back(side->thermal == SideSpec::Thermal::isothermal);
+        walls.wall_temperature.push_back(side->temperature);
+        const std::size_t w = p.size();
+        p.resize(w + 1);
+        p.x[w] = x;
+        p.v[w] = vw;
+        p.h[w] = h_wall;
+        p.id[w] = next_id++;
+        p.material[w] = -1;
+        p.balsara[w] = 1.0;
     }
     walls.pressure_increment.assign(walls.size(), 0.0);
     return walls;

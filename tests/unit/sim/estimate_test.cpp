@@ -128,11 +128,19 @@ TEST_CASE("Size bound: the walls build_walls places, the fluid from above, befor
     }
 }
 
-TEST_CASE("Size bound: a tall walled domain scans a lattice far larger than its walls", "[sim][estimate]") {
+TEST_CASE("Size bound: the walls of a tall domain cost their layers, not the domain's lattice", "[sim][estimate]") {
+    // Wall points are searched only in the layers behind each face (scenario/wall_lattice.hpp): per layer slab
+    // the index ranges of lattice_points, ceil(extent / step) + 6 along each axis.
     const Scenario sc = parse_scenario(example("uniform-pressure-2d.json", {"/domain/max/1=1e8", "/regions/0/spacing=100"}));
     const SizeBound b = bound_size(sc);
-    CHECK(b.wall == 60.0);                     // 10 columns, 3 layers at the bottom and 3 at the top
-    CHECK(b.wall_lattice == 10.0 * (1e6 + 6.0));
+    CHECK(b.wall == 60.0);                               // 10 columns, 3 layers at the bottom and 3 at the top
+    CHECK(b.wall_lattice == 2.0 * (10.0 + 6.0) * (3.0 + 6.0));
+    // With side walls as well, the side slabs run the whole height: 3 layers by 1e6 rows each.
+    const Scenario walled = parse_scenario(example("uniform-pressure-2d.json",
+        {"/domain/max/1=1e8", "/regions/0/spacing=100", R"(/boundaries/x={"lower": {"type": "wall"}, "upper": {"type": "wall"}})"}));
+    const SizeBound w = bound_size(walled);
+    CHECK(w.wall == 60.0 + 2.0 * 3.0 * (1e6 + 6.0));
+    CHECK(w.wall_lattice >= w.wall);
 }
 
 TEST_CASE("Estimate: a collapsed time step means more steps than any limit, never few", "[sim][estimate]") {

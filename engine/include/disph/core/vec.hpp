@@ -33,6 +33,14 @@ struct Vec {
     friend constexpr bool operator==(const Vec&, const Vec&) = default;
 };
 
+// The first Dim components of a spec's 3-component point.
+template <int Dim>
+constexpr Vec<Dim> vec(const std::array<double, 3>& a) {
+    Vec<Dim> v;
+    for (int k = 0; k < Dim; ++k) v[k] = a[static_cast<std::size_t>(k)];
+    return v;
+}
+
 template <int Dim>
 constexpr double dot(const Vec<Dim>& a, const Vec<Dim>& b) {
     double s = 0.0;

@@ -14,6 +14,9 @@
 #include "disph/scenario/scenario.hpp"
 
 #include <array>
+#include <cmath>
+#include <stdexcept>
+#include <utility>
 #include <vector>
 
 namespace disph {
@@ -50,8 +53,58 @@ bool periodic_span(const Scenario& s, const ShapeSpec& shape, int k);
 // The stretch of a region's lattice: tiling_stretch along every periodic axis ≥ 1 it spans if hexagonal, else 1.
 LatticeStretch region_stretch(const Scenario& s, const RegionSpec& r);
 
-// The points of the lattice anchored at `origin` that lie in the half-open box [lo, hi); the volume per point is
-// lattice_volume times the product of the stretch factors.
+// The anchor of a region's lattice (the `origin` of lattice_points): a box's lower corner, the domain's lower
+// corner for a layer, and for a sphere a whole number of lattice periods below its centre (so a cubic disk is
+// symmetric about it).
+std::array<double, 3> region_anchor(const Scenario& s, const RegionSpec& r);
+
+namespace lattice_detail {
+inline bool odd(long i) { return (i % 2 + 2) % 2 == 1; }
+// Index range [first, last] of steps whose points (origin + (i + offset) step, offset in [0, 1.5)) may fall in [lo, hi).
+inline std::pair<long, long> index_range(double origin, double step, double lo, double hi) {
+    return {static_cast<long>(std::floor((lo - origin) / step)) - 2, static_cast<long>(std::ceil((hi - origin) / step)) + 1};
+}
+}  // namespace lattice_detail
+
+// Calls f(point) for every point of the lattice anchored at `origin` that lies in the half-open box [lo, hi)
+// (rows along axis 0 innermost); the volume per point is lattice_volume times the product of the stretch factors.
+template <int Dim, class F>
+void for_each_lattice_point(Lattice lattice, double dx, const Vec<Dim>& origin, const Vec<Dim>& lo, const Vec<Dim>& hi,
+                            const LatticeStretch& stretch, F&& f) {
+    using lattice_detail::odd;
+    if (!(dx > 0.0)) throw std::invalid_argument("lattice points: spacing must be positive");
+    std::array<std::pair<long, long>, 3> range{};
+    for (int k = 0; k < Dim; ++k) {
+        const double step = lattice_step(lattice, k, dx) * stretch[static_cast<std::size_t>(k)];
+        range[static_cast<std::size_t>(k)] = lattice_detail::index_range(origin[k], step, lo[k], hi[k]);
+    }
+    const auto [l0, l1] = Dim == 3 ? range[2] : std::pair<long, long>{0, 0};
+    const double dy = lattice_step(lattice, 1, dx) * stretch[1];
+    for (long l = l0; l <= l1; ++l) {
+        for (long j = range[1].first; j <= range[1].second; ++j) {
+            for (long i = range[0].first; i <= range[0].second; ++i) {
+                Vec<Dim> p = origin;
+                if (lattice != Lattice::hexagonal) {
+                    if (lattice == Lattice::face_centred && odd(i + j + l)) continue;
+                    const double step = lattice_step(lattice, 0, dx);
+                    p[0] += (static_cast<double>(i) + 0.5) * step;
+                    p[1] += (static_cast<double>(j) + 0.5) * step;
+                    if constexpr (Dim == 3) p[2] += (static_cast<double>(l) + 0.5) * step;
+                } else {
+                    const bool b_layer = Dim == 3 && odd(l);  // hcp: B layers sit over the centroids of A triangles
+                    p[0] += (static_cast<double>(i) + (odd(j) ? 0.75 : 0.25) + (b_layer ? 0.5 : 0.0)) * dx;
+                    p[1] += (static_cast<double>(j) + 0.5 + (b_layer ? 1.0 / 3.0 : 0.0)) * dy;
+                    if constexpr (Dim == 3) p[2] += (static_cast<double>(l) + 0.5) * lattice_step(lattice, 2, dx) * stretch[2];
+                }
+                bool inside = true;
+                for (int k = 0; k < Dim; ++k) inside = inside && p[k] >= lo[k] && p[k] < hi[k];
+                if (inside) f(p);
+            }
+        }
+    }
+}
+
+// The points for_each_lattice_point visits, in its order.
 template <int Dim>
 std::vector<Vec<Dim>> lattice_points(Lattice lattice, double dx, const Vec<Dim>& origin, const Vec<Dim>& lo,
                                      const Vec<Dim>& hi, const LatticeStretch& stretch = {1.0, 1.0, 1.0});
