@@ -49,6 +49,7 @@ void write_run_json(const std::filesystem::path& out, const disph::Scenario& sc,
     j["particle_steps_per_second"] = r.particle_steps_per_second;
     j["particles"] = {{"fluid", r.n_fluid}, {"wall", r.n_wall}};
     j["neighbors_per_particle"] = r.neighbors_per_particle;
+    j["pressure_reference"] = r.pressure_reference > 0.0 ? nlohmann::json(r.pressure_reference) : nlohmann::json(nullptr);
 #ifdef _OPENMP
     j["threads"] = omp_get_max_threads();
 #else

@@ -53,7 +53,8 @@ SnapshotInfo read_info(hid_t file, const std::string& file_where, bool* ours) {
     read_optional(g, "SnapshotIndex", info.index, where);
     for (auto [name, into] : {std::pair{"ThermalEnergyIntegrated", &info.thermal_integrated},
                               std::pair{"ThermalEnergyRate", &info.thermal_rate},
-                              std::pair{"ClosedVolume", &info.closed_volume}})
+                              std::pair{"ClosedVolume", &info.closed_volume},
+                              std::pair{"PressureReference", &info.pressure_reference}})
         if (double v = 0.0; read_optional(g, name, v, where)) *into = v;
     if (!read_optional(g, "Dimension", info.dimension, where))
         info.dimension = coordinate_columns(file, file_where) == 2 ? 2 : 3;

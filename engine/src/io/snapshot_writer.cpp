@@ -111,6 +111,7 @@ void write_header(hid_t file, const SnapshotInfo& info, int dim, std::size_t n_f
     if (info.thermal_integrated) h5::write_attribute<double>(g.get(), "ThermalEnergyIntegrated", {*info.thermal_integrated}, where);
     if (info.thermal_rate) h5::write_attribute<double>(g.get(), "ThermalEnergyRate", {*info.thermal_rate}, where);
     if (info.closed_volume) h5::write_attribute<double>(g.get(), "ClosedVolume", {*info.closed_volume}, where);
+    if (info.pressure_reference) h5::write_attribute<double>(g.get(), "PressureReference", {*info.pressure_reference}, where);
     h5::write_attribute<std::int32_t>(g.get(), "Dimension", {dim}, where);
     h5::write_attribute<double>(g.get(), "Redshift", {0.0}, where);
     h5::write_attribute<double>(g.get(), "Scale-factor", {1.0}, where);

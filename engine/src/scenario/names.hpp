@@ -24,6 +24,10 @@ inline constexpr NameTable<kernels::KernelType, 4> kernel_names{{{kernels::Kerne
                                                                  {kernels::KernelType::wendland_c6, "wendland-c6"}}};
 inline constexpr NameTable<NumericsSpec::SmoothingLength, 2> smoothing_length_names{
     {{NumericsSpec::SmoothingLength::adaptive, "adaptive"}, {NumericsSpec::SmoothingLength::fixed, "fixed"}}};
+inline constexpr NameTable<NumericsSpec::PressureForce, 3> pressure_force_names{
+    {{NumericsSpec::PressureForce::automatic, "auto"},
+     {NumericsSpec::PressureForce::absolute, "absolute"},
+     {NumericsSpec::PressureForce::relative, "relative"}}};
 inline constexpr NameTable<PhysicsSpec::ViscousStress, 2> viscous_stress_names{
     {{PhysicsSpec::ViscousStress::laplacian, "laplacian"}, {PhysicsSpec::ViscousStress::full, "full"}}};
 inline constexpr NameTable<RegionSpec::Lattice, 4> lattice_names{{{RegionSpec::Lattice::cubic, "cubic"},

@@ -62,6 +62,7 @@ class Run {
                 if (info.thermal_integrated && info.thermal_rate)
                     sim->resume_thermal_ledger({*info.thermal_integrated, *info.thermal_rate});
                 if (info.closed_volume) sim->resume_closed_volume(*info.closed_volume);
+                if (info.pressure_reference) sim->resume_pressure_reference(*info.pressure_reference);
                 first_index = info.index + 1;
                 last_written_step_ = info.step;
             } else {
@@ -150,6 +151,7 @@ class Run {
         res.wall_seconds = seconds_since(t0);
         res.particle_steps_per_second = res.wall_seconds > 0 ? static_cast<double>(updates) / res.wall_seconds : 0.0;
         res.neighbors_per_particle = res.n_fluid ? static_cast<double>(sim.neighbor_pairs()) / static_cast<double>(res.n_fluid) : 0.0;
+        res.pressure_reference = sim.pressure_reference();
         res.snapshots = snapshots_;
         return res;
     }
@@ -194,6 +196,7 @@ class Run {
         info.thermal_integrated = ledger.integrated;
         info.thermal_rate = ledger.rate;
         if (sim.closed_volume() > 0.0) info.closed_volume = sim.closed_volume();
+        if (sim.pressure_reference() > 0.0) info.pressure_reference = sim.pressure_reference();
         const fs::path file = opt_.out_dir / snapshot_name(index);
         io::write_snapshot<Dim>(file, sim.particles(), info);
         io::write_xdmf(file);

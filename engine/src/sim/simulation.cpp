@@ -110,9 +110,12 @@ Simulation<Dim>::Simulation(const Scenario& sc, Particles<Dim> particles, bool r
         }
     }
     check_walls();
-    if (shifts_density()) closed_volume_ = closed_domain_volume(sc_, box_, fluid_volume());
+    const double closed = closed_domain_volume(sc_, box_, fluid_volume());
+    if (shifts_density()) closed_volume_ = closed;
+    const bool relative = relative_pressure_force(closed > 0.0);
     if (restart) {
         thermal_integrated_ = thermal_energy();  // unless the snapshot's ledger is resumed (runner.cpp)
+        if (relative) pressure_reference_ = lowest_fluid_pressure();  // unless the snapshot's is resumed
         return;
     }
     for (std::size_t i = 0; i < p_.n_fluid; ++i) {
@@ -121,6 +124,7 @@ Simulation<Dim>::Simulation(const Scenario& sc, Particles<Dim> particles, bool r
         p_.Y[i] = p_.P[i] * p_.m[i] / p_.rho[i];
         p_.pbar[i] = disph_ ? p_.P[i] : p_.rho[i];
     }
+    if (relative) pressure_reference_ = lowest_fluid_pressure();
     update_neighbors();
     update_walls_from(p_.P);
     evaluate();
@@ -401,8 +405,40 @@ void Simulation<Dim>::shear_switch() {
 }
 
 template <int Dim>
+bool Simulation<Dim>::relative_pressure_force(bool closed) const {
+    switch (sc_.numerics.pressure_force) {
+        case NumericsSpec::PressureForce::absolute: return false;
+        case NumericsSpec::PressureForce::automatic: return closed && sc_.numerics.shifting;
+        case NumericsSpec::PressureForce::relative:
+            if (!closed)
+                throw SpecError("/numerics/pressure_force",
+                                "\"relative\" needs a fluid that fills a domain closed on every side by walls or periodic "
+                                "axes: a free surface or an empty space needs the absolute pressure");
+            return true;
+    }
+    return false;
+}
+
+template <int Dim>
+double Simulation<Dim>::lowest_fluid_pressure() const {
+    const auto P = std::span(p_.P).first(p_.n_fluid);
+    return P.empty() ? 0.0 : *std::min_element(P.begin(), P.end());
+}
+
+// The force's pressure factors P_i/y_i² become (P_i − p_ref)/y_i² (docs/physics.md, "The pressure force in a closed
+// container"); the pair stays antisymmetric, and the continuity and temperature equations keep the full P.
+template <int Dim>
+void Simulation<Dim>::relative_pressure_factors() {
+    const auto n = static_cast<Index>(p_.size());
+#pragma omp parallel for schedule(static) if (parallel::split_light(n))
+    for (Index i = 0; i < n; ++i)
+        if (p_.P[i] > 0.0) p_over_y2_[i] *= 1.0 - pressure_reference_ / p_.P[i];
+}
+
+template <int Dim>
 void Simulation<Dim>::forces() {
     const hydro::ArtificialViscosity av{sc_.physics.av_alpha, sc_.physics.av_beta};
+    if (pressure_reference_ > 0.0) relative_pressure_factors();
     const hydro::Weight weight = disph_ ? hydro::Weight::Y : hydro::Weight::mass;
     kernels::with_kernel<Dim>(sc_.numerics.kernel, [&](auto K) {
         using Kernel = decltype(K);

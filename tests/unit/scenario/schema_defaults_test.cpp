@@ -81,9 +81,9 @@ TEST_CASE("Schema defaults: every default in the schema equals the C++ default i
     INFO("missing: " << json(checked.missing).dump() << "\ndiffering: " << json(checked.differing).dump());
     CHECK(checked.missing.empty());
     CHECK(checked.differing.empty());
-    // physics 8, numerics 18 (gradient_correction and shifting have none: they follow the spec), output 4,
+    // physics 8, numerics 19 (gradient_correction and shifting have none: they follow the spec), output 4,
     // stop 1 (time is given), material 2, region 1, two wall sides 3 each.
-    CHECK(checked.count == 40);
+    CHECK(checked.count == 41);
 }
 
 TEST_CASE("Schema defaults: the minimal spec leaves every C++ default in place", "[scenario][schema]") {

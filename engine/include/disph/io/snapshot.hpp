@@ -28,6 +28,7 @@ struct SnapshotInfo {
     // so that a restart continues it; absent in snapshots written before they were stored.
     std::optional<double> thermal_integrated, thermal_rate;  // [J], [W]
     std::optional<double> closed_volume;  // Simulation::closed_volume() [m^Dim], where it applies
+    std::optional<double> pressure_reference;  // Simulation::pressure_reference() [Pa], where it applies
 };
 
 // Writes file (via file.tmp, fsync, rename). Besides the contract datasets it stores the state a bitwise

@@ -42,6 +42,7 @@ struct RunResult {
     double wall_seconds = 0.0;
     double particle_steps_per_second = 0.0;
     double neighbors_per_particle = 0.0;
+    double pressure_reference = 0.0;  // p_ref of the relative pressure force [Pa]; 0: the absolute pressure
     std::vector<std::filesystem::path> snapshots;
     bool ok() const { return stop_reason == "time" || stop_reason == "steps"; }
     bool cancelled() const { return stop_reason == "cancelled"; }

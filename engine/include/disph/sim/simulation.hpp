@@ -67,6 +67,12 @@ class Simulation {
     void resume_closed_volume(double v) {
         if (closed_volume_ > 0.0) closed_volume_ = v;
     }
+    // p_ref of the relative pressure force (/numerics/pressure_force), 0 where the force uses the absolute
+    // pressure; stored in snapshots so that a restart holds the same value.
+    double pressure_reference() const { return pressure_reference_; }
+    void resume_pressure_reference(double p) {
+        if (pressure_reference_ > 0.0) pressure_reference_ = p;
+    }
 
   private:
     Simulation(const Scenario& sc, Particles<Dim> particles, bool restart);
@@ -119,6 +125,9 @@ class Simulation {
     double fluid_volume() const;      // Σ m/ρ over fluid particles [m^Dim], summed in index order
     void keep_closed_volume();        // one factor on all ρ restores closed_volume_
     void hold_floor_density();        // no particle's (ρ, T) below the pressure floor (continuity schemes)
+    bool relative_pressure_force(bool closed) const;  // /numerics/pressure_force resolved for this scene
+    double lowest_fluid_pressure() const;
+    void relative_pressure_factors();  // the force's P_i/y_i² with P_i − p_ref
     double max_speed() const;         // max |v_i| over fluid particles [m/s]
     double thermal_energy() const;    // Σ m u(ρ, T) from the EOS [J]
     double thermal_rate() const;      // Σ (−P ΔV ∇·v + m Φ + Q) of the last evaluation [W]
@@ -145,6 +154,7 @@ class Simulation {
     bool thermal_rate_known_ = false;  // false after a restart until the first evaluation
     double thermal_integrated_ = 0.0;  // Diagnostics::thermal_integrated [J]
     double closed_volume_ = 0.0;       // closed_volume()
+    double pressure_reference_ = 0.0;  // pressure_reference()
     // Scratch, one entry per particle.
     std::vector<double> y_, p_over_y2_, av_heating_, gradh_;
     std::vector<double> p_iter_;               // the DISPH iteration's pressure, with disph-iterative only
