@@ -3,9 +3,11 @@
 
 Usage: check_snapshot.py DIR
 
-Every snapshot_NNNN.hdf5 in DIR is opened with h5py and checked for the GADGET/SWIFT layout that h5py,
-yt and swiftsimio rely on; its snapshot_NNNN.xmf and DIR/snapshots.xmf are parsed with xml.etree and every
-DataItem's "file:/path" must exist in the HDF5 file with matching Dimensions, NumberType and Precision.
+Every snapshot_NNNN.hdf5 in DIR is opened with h5py and checked against the GADGET/SWIFT layout of
+docs/snapshots.md: names, types, shapes and unit attributes, and the groups and attributes that yt's SWIFT
+frontend reads (this script does not import yt; yt_load.py loads real snapshots with yt itself); its
+snapshot_NNNN.xmf and DIR/snapshots.xmf are parsed with xml.etree and every DataItem's "file:/path" must
+exist in the HDF5 file with matching Dimensions, NumberType and Precision.
 Prints every problem found and exits 1 if there was any, else prints a summary and exits 0.
 """
 
@@ -73,6 +75,15 @@ HEADER_NUMERIC = {
 }
 HEADER_STRINGS = ["Code", "RunName", "OutputType", "MaterialNames"]
 
+# (group, integer attribute or None, expected value or None): the groups yt's SWIFT frontend reads.
+SWIFT_RUN_ATTRIBUTES = [
+    ("RuntimePars", "PeriodicBoundariesOn", None),
+    ("Policy", "cosmological integration", 0),
+    ("Cosmology", "Cosmological run", 0),
+    ("HydroScheme", "Dimension", None),
+    ("SubgridScheme", None, None),
+]
+
 XDMF_TYPES = {("f", 4): ("Float", 4), ("f", 8): ("Float", 8), ("i", 1): ("Char", 1), ("u", 1): ("UChar", 1)}
 
 
@@ -127,10 +138,14 @@ def check_header(f, fname, index, problems):
     h = f["Header"]
     values = {name: numeric_attr(h, name, *spec, where, problems) for name, spec in HEADER_NUMERIC.items()}
     strings = {name: fixed_string(h, name, where, problems) for name in HEADER_STRINGS}
-    problems.require(strings["Code"] == "disph", where, f'Code is {strings["Code"]!r}, expected "disph"')
+    # yt picks its SWIFT frontend by this value; /Code Code names disph.
+    problems.require(strings["Code"] == "SWIFT", where, f'Code is {strings["Code"]!r}, expected "SWIFT"')
     problems.require(strings["OutputType"] == "FullVolume", where, "OutputType is not FullVolume")
     if values["Dimension"] is not None:
         problems.require(int(values["Dimension"][0]) in (2, 3), where, "Dimension is not 2 or 3")
+    if values["BoxSize"] is not None:
+        # yt's domain is [0, BoxSize]: an axis of zero width cannot be indexed (2-D gives z an extent too).
+        problems.require((values["BoxSize"] > 0).all(), where, f"BoxSize {values['BoxSize']} has an axis <= 0")
     if values["SnapshotIndex"] is not None and index is not None:
         problems.require(int(values["SnapshotIndex"][0]) == index, where, "SnapshotIndex differs from the file name")
     for name, expected in [("Redshift", 0.0), ("Scale-factor", 1.0), ("NumFilesPerSnapshot", 1)]:
@@ -172,6 +187,30 @@ def check_metadata_groups(f, fname, problems):
     if problems.require("Code" in f, where, "missing group"):
         version = fixed_string(f["Code"], "version", where, problems)
         problems.require(version is None or version != "", where, "empty version")
+        code = fixed_string(f["Code"], "Code", where, problems)
+        problems.require(code is None or code == "disph", where, f'Code is {code!r}, expected "disph"')
+    # The run groups yt's SWIFT frontend opens (a missing one is a KeyError in yt.load).
+    for group, name, expected in SWIFT_RUN_ATTRIBUTES:
+        where = f"{fname}:/{group}"
+        if not problems.require(group in f, where, "missing group"):
+            continue
+        if name is None:
+            continue
+        value = numeric_attr(f[group], name, "i", 4, (1,), where, problems)
+        if value is not None and expected is not None:
+            problems.require(int(value[0]) == expected, where, f'"{name}" is {value[0]}, expected {expected}')
+    where = f"{fname}:/InternalCodeUnits"
+    if problems.require("InternalCodeUnits" in f, where, "missing group"):
+        for name, expected in zip(UNIT_NAMES, UNIT_VALUES):
+            value = numeric_attr(f["InternalCodeUnits"], name, "f", 8, (1,), where, problems)
+            if value is not None:
+                problems.require(value[0] == expected, where, f'"{name}" is {value[0]}, expected {expected}')
+    if "RuntimePars" in f and "Header" in f and "Periodic" in f["Header"].attrs and "Dimension" in f["Header"].attrs:
+        dim = int(f["Header"].attrs["Dimension"][0])
+        everywhere = int(all(f["Header"].attrs["Periodic"][:dim]))
+        on = f["RuntimePars"].attrs.get("PeriodicBoundariesOn")
+        problems.require(on is not None and int(on[0]) == everywhere, f"{fname}:/RuntimePars",
+                         f"PeriodicBoundariesOn is {on}, expected {everywhere} (periodic on every axis)")
 
 
 def check_dataset_attributes(d, where, problems):

@@ -46,8 +46,19 @@ SnapshotInfo read_info(hid_t file, const std::string& file_where, bool* ours) {
     Handle header = h5::open_group(file, "Header", where);
     const hid_t g = header.get();
 
-    const std::string code = h5::has_attribute(g, "Code") ? h5::read_string_attribute(g, "Code", where) : "";
-    if (ours != nullptr) *ours = code == code_name;
+    // Ours: /Code Code is "disph" (older snapshots said so in /Header Code, which now reads "SWIFT" for yt).
+    const std::string header_code =
+        h5::has_attribute(g, "Code") ? h5::read_string_attribute(g, "Code", where) : "";
+    std::string code;
+    if (h5::has_link(file, "Code")) {
+        const std::string cwhere = file_where + ":/Code";
+        Handle code_group = h5::open_group(file, "Code", cwhere);
+        if (h5::has_attribute(code_group.get(), "Code"))
+            code = h5::read_string_attribute(code_group.get(), "Code", cwhere);
+        if (h5::has_attribute(code_group.get(), "version"))
+            info.code_version = h5::read_string_attribute(code_group.get(), "version", cwhere);
+    }
+    if (ours != nullptr) *ours = code == code_name || header_code == code_name;
     read_optional(g, "Time", info.time, where);
     read_optional(g, "Step", info.step, where);
     read_optional(g, "SnapshotIndex", info.index, where);
@@ -92,12 +103,6 @@ SnapshotInfo read_info(hid_t file, const std::string& file_where, bool* ours) {
             info.parameters_json = h5::read_string_attribute(params.get(), "spec_json", pwhere);
         else if (h5::has_link(params.get(), "spec_json"))
             info.parameters_json = h5::read_string_dataset(params.get(), "spec_json", pwhere + "/spec_json");
-    }
-    if (h5::has_link(file, "Code")) {
-        const std::string cwhere = file_where + ":/Code";
-        Handle code_group = h5::open_group(file, "Code", cwhere);
-        if (h5::has_attribute(code_group.get(), "version"))
-            info.code_version = h5::read_string_attribute(code_group.get(), "version", cwhere);
     }
 
     // The deflate level is a property of the datasets; an empty group is stored contiguous, so ask one with rows.

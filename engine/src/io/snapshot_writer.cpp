@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <stdexcept>
 #include <type_traits>
@@ -28,13 +29,18 @@ constexpr const char* compiler = "unknown";
 // The largest string stored as an attribute; longer ones go to a dataset (object header messages are < 64 KiB).
 constexpr std::size_t max_string_attribute = 60000;
 
-bool pbar_is_density(const std::string& parameters_json) {
+// The string /numerics/KEY of the spec, or "" when the spec or the key is missing.
+std::string numerics_string(const std::string& parameters_json, const char* key) {
     const auto spec = nlohmann::json::parse(parameters_json, nullptr, false);
-    if (!spec.is_object()) return false;
+    if (!spec.is_object()) return {};
     const auto numerics = spec.find("numerics");
-    if (numerics == spec.end() || !numerics->is_object()) return false;
-    const auto scheme = numerics->find("scheme");
-    return scheme != numerics->end() && scheme->is_string() && *scheme == "ssph";
+    if (numerics == spec.end() || !numerics->is_object()) return {};
+    const auto value = numerics->find(key);
+    return value != numerics->end() && value->is_string() ? value->get<std::string>() : std::string();
+}
+
+bool pbar_is_density(const std::string& parameters_json) {
+    return numerics_string(parameters_json, "scheme") == "ssph";
 }
 
 std::string join_material_names(const std::vector<std::string>& names, const std::string& where) {
@@ -104,6 +110,9 @@ void write_header(hid_t file, const SnapshotInfo& info, int dim, std::size_t n_f
     Handle g = h5::create_group(file, "Header", where);
     std::array<double, 3> box_size{};
     for (std::size_t k = 0; k < 3; ++k) box_size[k] = info.box_hi[k] - info.box_lo[k];
+    // yt takes its domain from BoxSize and cannot index an axis of zero width: a 2-D snapshot's z extent is the
+    // larger in-plane one (the particles stay at z = 0, and BoxLow/BoxHigh keep z = 0).
+    if (dim == 2) box_size[2] = std::max(box_size[0], box_size[1]);
     h5::write_attribute<double>(g.get(), "BoxSize", std::span<const double>(box_size), where);
     h5::write_attribute<double>(g.get(), "BoxLow", std::span<const double>(info.box_lo), where);
     h5::write_attribute<double>(g.get(), "BoxHigh", std::span<const double>(info.box_hi), where);
@@ -140,7 +149,7 @@ void write_header(hid_t file, const SnapshotInfo& info, int dim, std::size_t n_f
     const std::array<std::int32_t, 3> periodic = {info.periodic[0] ? 1 : 0, info.periodic[1] ? 1 : 0,
                                                   info.periodic[2] ? 1 : 0};
     h5::write_attribute<std::int32_t>(g.get(), "Periodic", std::span<const std::int32_t>(periodic), where);
-    h5::write_string_attribute(g.get(), "Code", code_name, where);
+    h5::write_string_attribute(g.get(), "Code", header_code_name, where);
     h5::write_string_attribute(g.get(), "RunName", info.run_name, where);
     h5::write_attribute<std::uint64_t>(g.get(), "Step", {info.step}, where);
     h5::write_attribute<std::int32_t>(g.get(), "SnapshotIndex", {info.index}, where);
@@ -148,13 +157,50 @@ void write_header(hid_t file, const SnapshotInfo& info, int dim, std::size_t n_f
     h5::write_string_attribute(g.get(), "MaterialNames", join_material_names(info.material_names, where), where);
 }
 
-void write_metadata_groups(hid_t file, const SnapshotInfo& info, const std::string& file_where) {
+void write_unit_group(hid_t file, const std::string& name, const std::string& file_where) {
+    const std::string where = file_where + ":/" + name;
+    Handle g = h5::create_group(file, name, where);
+    for (std::size_t k = 0; k < unit_attribute_names.size(); ++k)
+        h5::write_attribute<double>(g.get(), std::string(unit_attribute_names[k]), {unit_values_in_cgs[k]}, where);
+}
+
+// The groups SWIFT writes about a run and yt's SWIFT frontend opens (it fails on a missing one): a
+// non-cosmological run, periodic (RuntimePars) only where every axis of the run is, the scheme and kernel.
+void write_swift_run_groups(hid_t file, const SnapshotInfo& info, int dim, const std::string& file_where) {
     {
-        const std::string where = file_where + ":/Units";
-        Handle g = h5::create_group(file, "Units", where);
-        for (std::size_t k = 0; k < unit_attribute_names.size(); ++k)
-            h5::write_attribute<double>(g.get(), std::string(unit_attribute_names[k]), {unit_values_in_cgs[k]}, where);
+        const std::string where = file_where + ":/RuntimePars";
+        Handle g = h5::create_group(file, "RuntimePars", where);
+        bool periodic = true;
+        for (int k = 0; k < dim; ++k) periodic = periodic && info.periodic[static_cast<std::size_t>(k)];
+        h5::write_attribute<std::int32_t>(g.get(), "PeriodicBoundariesOn", {periodic ? 1 : 0}, where);
     }
+    {
+        const std::string where = file_where + ":/Policy";
+        Handle g = h5::create_group(file, "Policy", where);
+        h5::write_attribute<std::int32_t>(g.get(), "cosmological integration", {0}, where);
+        h5::write_attribute<std::int32_t>(g.get(), "hydro", {1}, where);
+        h5::write_attribute<std::int32_t>(g.get(), "self gravity", {0}, where);
+    }
+    {
+        const std::string where = file_where + ":/Cosmology";
+        Handle g = h5::create_group(file, "Cosmology", where);
+        h5::write_attribute<std::int32_t>(g.get(), "Cosmological run", {0}, where);
+    }
+    {
+        const std::string where = file_where + ":/HydroScheme";
+        Handle g = h5::create_group(file, "HydroScheme", where);
+        h5::write_string_attribute(g.get(), "Scheme", numerics_string(info.parameters_json, "scheme"), where);
+        h5::write_string_attribute(g.get(), "Kernel function", numerics_string(info.parameters_json, "kernel"),
+                                   where);
+        h5::write_attribute<std::int32_t>(g.get(), "Dimension", {dim}, where);
+    }
+    h5::create_group(file, "SubgridScheme", file_where + ":/SubgridScheme");  // empty: no subgrid physics
+}
+
+void write_metadata_groups(hid_t file, const SnapshotInfo& info, int dim, const std::string& file_where) {
+    write_unit_group(file, "Units", file_where);
+    write_unit_group(file, "InternalCodeUnits", file_where);
+    write_swift_run_groups(file, info, dim, file_where);
     {
         const std::string where = file_where + ":/Parameters";
         Handle g = h5::create_group(file, "Parameters", where);
@@ -188,7 +234,7 @@ void write_snapshot(const std::filesystem::path& file, const Particles<Dim>& p, 
     {
         Handle f = h5::create_memory_file(file_where);
         write_header(f.get(), info, Dim, p.n_fluid, p.n_wall(), file_where);
-        write_metadata_groups(f.get(), info, file_where);
+        write_metadata_groups(f.get(), info, Dim, file_where);
         write_particle_group(f.get(), fluid_group, p, 0, p.n_fluid, info.compression, pbar_density, file_where);
         if (p.n_wall() > 0)
             write_particle_group(f.get(), wall_group, p, p.n_fluid, p.size(), info.compression, pbar_density, file_where);

@@ -180,6 +180,21 @@ TEST_CASE("read errors: a disph snapshot missing a restart field is refused", "[
     REQUIRE_THROWS_WITH(read_snapshot<2>(dir / "s.hdf5"), Catch::Contains("/PartType0/SmoothedPressure"));
 }
 
+TEST_CASE("read errors: a snapshot of the older layout (/Header Code \"disph\") is still read as disph's",
+          "[io][errors]") {
+    ScratchDir dir;
+    write_snapshot(dir / "s.hdf5", test::make_particles<2>(5, 0), test::sample_info(2));
+    {
+        h5::Handle f = h5::checked(H5Fopen((dir / "s.hdf5").c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose, "s", "open");
+        REQUIRE(H5Adelete_by_name(f.get(), "Code", "Code", H5P_DEFAULT) >= 0);
+        REQUIRE(H5Adelete_by_name(f.get(), "Header", "Code", H5P_DEFAULT) >= 0);
+        h5::Handle header = h5::open_group(f.get(), "Header", "s");
+        h5::write_string_attribute(header.get(), "Code", "disph", "s");
+        REQUIRE(H5Ldelete(f.get(), "PartType0/SmoothedPressure", H5P_DEFAULT) >= 0);
+    }
+    REQUIRE_THROWS_WITH(read_snapshot<2>(dir / "s.hdf5"), Catch::Contains("/PartType0/SmoothedPressure"));
+}
+
 TEST_CASE("read errors: wrong dimension is refused with the file named", "[io][errors]") {
     ScratchDir dir;
     write_snapshot(dir / "s3.hdf5", test::make_particles<3>(4, 1), test::sample_info(3));

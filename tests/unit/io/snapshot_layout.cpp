@@ -188,7 +188,10 @@ TEST_CASE("snapshot layout: /Header attributes have the GADGET/SWIFT names, type
     check_numeric(h.id, "SnapshotIndex", H5T_INTEGER, 4, false, {1});
     for (const char* s : {"Code", "RunName", "OutputType", "MaterialNames"}) check_fixed_string(h.id, s);
 
-    CHECK(attribute_values(h.id, "BoxSize") == std::vector<double>{1.0, 2.0 / 3.0 - 0.1, 0.0});
+    // In 2-D z takes the larger in-plane extent, so that yt's domain has no axis of zero width.
+    CHECK(attribute_values(h.id, "BoxSize") == std::vector<double>{1.0, 2.0 / 3.0 - 0.1, 1.0});
+    CHECK(attribute_values(h.id, "BoxLow") == std::vector<double>{-0.5, 0.1, 0.0});
+    CHECK(attribute_values(h.id, "BoxHigh") == std::vector<double>{0.5, 2.0 / 3.0, 0.0});
     CHECK(attribute_values(h.id, "Time") == std::vector<double>{info.time});
     CHECK(attribute_values(h.id, "Dimension") == std::vector<double>{2});
     CHECK(attribute_values(h.id, "NumPart_ThisFile") == std::vector<double>{30, 0, 6, 0, 0, 0});
@@ -200,7 +203,7 @@ TEST_CASE("snapshot layout: /Header attributes have the GADGET/SWIFT names, type
     CHECK(attribute_values(h.id, "Redshift") == std::vector<double>{0});
     CHECK(attribute_values(h.id, "Scale-factor") == std::vector<double>{1});
     CHECK(attribute_values(h.id, "Periodic") == std::vector<double>{1, 0, 0});
-    CHECK(attribute_string(h.id, "Code") == "disph");
+    CHECK(attribute_string(h.id, "Code") == "SWIFT");  // yt's SWIFT frontend keys on it; /Code Code says disph
     CHECK(attribute_string(h.id, "RunName") == info.run_name);
     CHECK(attribute_string(h.id, "OutputType") == "FullVolume");
     CHECK(attribute_string(h.id, "MaterialNames") == "iron,silicate,wall");
@@ -231,6 +234,49 @@ TEST_CASE("snapshot layout: /Units, /Parameters and /Code carry cgs units, the s
     REQUIRE(code.id >= 0);
     check_fixed_string(code.id, "version");
     CHECK(attribute_string(code.id, "version") == info.code_version);
+    check_fixed_string(code.id, "Code");
+    CHECK(attribute_string(code.id, "Code") == "disph");
+}
+
+TEST_CASE("snapshot layout: the SWIFT run groups yt opens describe a non-cosmological run", "[io][layout]") {
+    ScratchDir dir;
+    SnapshotInfo info = test::sample_info(3);
+    write_snapshot(dir / "mixed.hdf5", test::make_particles<3>(5, 0), info);
+    info.periodic = {true, true, true};
+    write_snapshot(dir / "periodic.hdf5", test::make_particles<3>(5, 0), info);
+    for (const char* name : {"mixed.hdf5", "periodic.hdf5"}) {
+        INFO(name);
+        Closer f{H5Fopen((dir / name).c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose};
+        REQUIRE(f.id >= 0);
+        Closer runtime{H5Gopen2(f.id, "RuntimePars", H5P_DEFAULT), H5Gclose};
+        REQUIRE(runtime.id >= 0);
+        check_numeric(runtime.id, "PeriodicBoundariesOn", H5T_INTEGER, 4, false, {1});
+        // SWIFT is periodic on every axis or on none: one axis with walls makes it none.
+        CHECK(attribute_values(runtime.id, "PeriodicBoundariesOn") ==
+              std::vector<double>{std::string(name) == "periodic.hdf5" ? 1.0 : 0.0});
+
+        Closer policy{H5Gopen2(f.id, "Policy", H5P_DEFAULT), H5Gclose};
+        REQUIRE(policy.id >= 0);
+        check_numeric(policy.id, "cosmological integration", H5T_INTEGER, 4, false, {1});
+        CHECK(attribute_values(policy.id, "cosmological integration") == std::vector<double>{0});
+        Closer cosmology{H5Gopen2(f.id, "Cosmology", H5P_DEFAULT), H5Gclose};
+        REQUIRE(cosmology.id >= 0);
+        CHECK(attribute_values(cosmology.id, "Cosmological run") == std::vector<double>{0});
+
+        Closer hydro{H5Gopen2(f.id, "HydroScheme", H5P_DEFAULT), H5Gclose};
+        REQUIRE(hydro.id >= 0);
+        check_fixed_string(hydro.id, "Scheme");
+        CHECK(attribute_string(hydro.id, "Scheme") == "disph-smoothed");
+        CHECK(attribute_values(hydro.id, "Dimension") == std::vector<double>{3});
+        Closer subgrid{H5Gopen2(f.id, "SubgridScheme", H5P_DEFAULT), H5Gclose};
+        CHECK(subgrid.id >= 0);
+
+        Closer internal{H5Gopen2(f.id, "InternalCodeUnits", H5P_DEFAULT), H5Gclose};
+        REQUIRE(internal.id >= 0);
+        for (std::size_t k = 0; k < unit_attribute_names.size(); ++k)
+            CHECK(attribute_values(internal.id, std::string(unit_attribute_names[k])) ==
+                  std::vector<double>{unit_values_in_cgs[k]});
+    }
 }
 
 TEST_CASE("snapshot layout: every dataset has unit exponents, conversion factor, description; chunked + deflate",

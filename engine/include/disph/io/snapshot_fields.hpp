@@ -32,8 +32,11 @@ inline constexpr std::array<std::string_view, 5> exponent_attribute_names = {
     "U_M exponent", "U_L exponent", "U_t exponent", "U_I exponent", "U_T exponent"};
 inline constexpr std::string_view conversion_attribute_name = "Conversion factor to CGS (not including cosmology)";
 
-// The /Header Code of files written here; other codes' files are read as initial conditions.
+// The /Code Code of files written here; other codes' files are read as initial conditions. Snapshots written
+// before /Header Code became "SWIFT" carry code_name there instead, and are read as disph files too.
 inline constexpr std::string_view code_name = "disph";
+// The /Header Code of files written here: the layout is SWIFT's, and yt picks its SWIFT frontend by this value.
+inline constexpr std::string_view header_code_name = "SWIFT";
 
 // Factor that turns a value in SI units into cgs: 1000^M * 100^L.
 double cgs_conversion_factor(const UnitExponents& u);
