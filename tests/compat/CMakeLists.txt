@@ -33,3 +33,17 @@ if(DISPH_XMLLINT)
   add_test(NAME compat.xmllint COMMAND ${DISPH_XMLLINT} --noout ${_xmf})
   set_tests_properties(compat.xmllint PROPERTIES FIXTURES_REQUIRED disph_compat_samples LABELS compat)
 endif()
+
+# yt itself on real snapshots of the iron–silicate scene, 2-D and 3-D: yt.load picks the SWIFT frontend, the
+# fields carry their units, and a ParticlePlot and a slice or projection are drawn (yt_load.py). Fails, with a
+# message, where /usr/bin/python3 has no yt. ParaView's XDMF reader is tried where pvpython is installed.
+set(_spacing_2d 10000)  # 20 x 40 particles
+set(_spacing_3d 20000)  # 10 x 10 x 20
+foreach(_dim 2d 3d)
+  add_test(NAME compat.yt_${_dim}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/yt_snapshots.sh $<TARGET_FILE:disph-run> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/yt-${_dim} rti-iron-silicate-${_dim}.json
+                   --set /regions/0/spacing=${_spacing_${_dim}} --set /regions/1/spacing=${_spacing_${_dim}}
+                   --set /stop/steps=3)
+  set_tests_properties(compat.yt_${_dim} PROPERTIES LABELS compat TIMEOUT 300)
+endforeach()
