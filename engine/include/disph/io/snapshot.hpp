@@ -1,4 +1,4 @@
-// HDF5 snapshots in the GADGET/SWIFT layout (README.md, docs/api.md) and their reader.
+// HDF5 snapshots in the SWIFT layout (docs/snapshots.md) and their reader.
 #pragma once
 
 #include "disph/core/particles.hpp"
@@ -38,7 +38,8 @@ template <int Dim>
 void write_snapshot(const std::filesystem::path& file, const Particles<Dim>& p, const SnapshotInfo& info);
 
 // Reads a snapshot written by write_snapshot: fluid rows (/PartType0) then walls (/PartType2), bit-identical.
-// Also reads SWIFT/GADGET initial conditions (any file whose /Header Code is not "disph"), which need only
+// Also reads SWIFT/GADGET initial conditions (any file that /Code Code or, in older snapshots, /Header Code
+// does not name "disph"), which need only
 //   /Header                 (BoxSize and Dimension optional; Dimension, when present, must equal Dim)
 //   /PartType0/Coordinates  [N,3] or [N,Dim]; in 2-D the z column must be 0
 //   /PartType0/Velocities   [N,3] or [N,Dim]
