@@ -1,6 +1,7 @@
 # Compatibility of the snapshot layout with Python readers: compat_write_samples writes sample 2-D and 3-D
-# output directories (two snapshots, their .xmf and snapshots.xmf each) and check_snapshot.py checks them with
-# Debian's h5py. The same script checks real output: /usr/bin/python3 tests/compat/check_snapshot.py OUT_DIR
+# output directories (two snapshots, their .xmf and snapshots.xmf each, and two with faults) and
+# check_snapshot.py checks them with Debian's h5py. The same script checks real output:
+# /usr/bin/python3 tests/compat/check_snapshot.py OUT_DIR
 add_executable(compat_write_samples write_samples.cpp)
 target_link_libraries(compat_write_samples PRIVATE disph_io disph_warnings HDF5::HDF5)
 
@@ -22,6 +23,11 @@ endforeach()
 add_test(NAME compat.h5py_finds_faults COMMAND ${DISPH_SYSTEM_PYTHON} ${_check} ${_samples}/broken)
 set_tests_properties(compat.h5py_finds_faults PROPERTIES FIXTURES_REQUIRED disph_compat_samples LABELS compat
                      TIMEOUT 120 PASS_REGULAR_EXPRESSION "U_L exponent.*NoSuchDataset|NoSuchDataset.*U_L exponent")
+
+# Nor one that yt would not open with its SWIFT frontend: the older /Header Code and no /RuntimePars.
+add_test(NAME compat.h5py_finds_yt_faults COMMAND ${DISPH_SYSTEM_PYTHON} ${_check} ${_samples}/broken-for-yt)
+set_tests_properties(compat.h5py_finds_yt_faults PROPERTIES FIXTURES_REQUIRED disph_compat_samples LABELS compat
+                     TIMEOUT 120 PASS_REGULAR_EXPRESSION "Code is 'disph', expected \"SWIFT\".*RuntimePars: missing group")
 
 find_program(DISPH_XMLLINT xmllint)
 if(DISPH_XMLLINT)

@@ -1,5 +1,7 @@
 // Writes sample output directories for check_snapshot.py: 2d/ and 3d/ (two snapshots each, their .xmf and
-// snapshots.xmf, as disph-run lays them out) and broken/ (a 2-D sample with faults the checker must find).
+// snapshots.xmf, as disph-run lays them out), broken/ and broken-for-yt/ (2-D samples with faults the checker
+// must find).
+#include "disph/io/hdf5_attributes.hpp"
 #include "disph/io/snapshot.hpp"
 
 #include <hdf5.h>
@@ -127,6 +129,21 @@ void write_broken(const fs::path& dir) {
     std::ofstream(xmf, std::ios::trunc) << s;
 }
 
+// Faults yt stumbles on: /Header Code as snapshots had it before ("disph": yt then tries its GADGET frontend),
+// and no /RuntimePars (a KeyError in yt's SWIFT frontend).
+void write_broken_for_yt(const fs::path& dir) {
+    write_run<2>(dir);
+    const fs::path snapshot = dir / io::snapshot_file_name(0);
+    const hid_t f = H5Fopen(snapshot.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    const hid_t header = f >= 0 ? H5Gopen2(f, "Header", H5P_DEFAULT) : -1;
+    bool changed = header >= 0 && H5Adelete(header, "Code") >= 0;
+    if (changed) io::h5::write_string_attribute(header, "Code", "disph", snapshot.string());
+    changed = changed && H5Ldelete(f, "RuntimePars", H5P_DEFAULT) >= 0;
+    if (header >= 0) H5Gclose(header);
+    if (f >= 0) H5Fclose(f);
+    if (!changed) throw std::runtime_error(snapshot.string() + ": cannot change /Header Code or remove /RuntimePars");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -140,6 +157,7 @@ int main(int argc, char** argv) {
         write_run<2>(out / "2d");
         write_run<3>(out / "3d");
         write_broken(out / "broken");
+        write_broken_for_yt(out / "broken-for-yt");
         std::cout << "samples written to " << out.string() << "\n";
     } catch (const std::exception& e) {
         std::cerr << "compat_write_samples: " << e.what() << "\n";
