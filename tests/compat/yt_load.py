@@ -186,8 +186,11 @@ def main(argv):
         print(f"  ('gas', 'density') is yt's alias of {bound}"
               + (" (the walls': yt binds the gas fields to the first type with a Density it meets)"
                  if bound[0] != "PartType0" else ""))
-        print(f"  ('PartType0', 'Pressure') as yt.load gives it: [{ad['PartType0', 'Pressure'].units}] "
+        plain = ad["PartType0", "Pressure"]
+        print(f"  ('PartType0', 'Pressure') as yt.load gives it: [{plain.units}] "
               "(yt's SWIFT frontend has no unit for a field it does not know by name)")
+        # Without units (yt does not read the unit attributes), or with the right ones; never with others.
+        check(plain.units.is_dimensionless or same_unit(plain, "Pa"), f"yt.load gives Pressure in {plain.units}")
 
         # The units the file states, handed to yt's per-field configuration: every field must carry them.
         state_units_to_yt(path)
