@@ -1,6 +1,7 @@
 # Compatibility of the snapshot layout with Python readers: compat_write_samples writes sample 2-D and 3-D
-# output directories (two snapshots, their .xmf and snapshots.xmf each) and check_snapshot.py checks them with
-# Debian's h5py. The same script checks real output: /usr/bin/python3 tests/compat/check_snapshot.py OUT_DIR
+# output directories (two snapshots, their .xmf and snapshots.xmf each, and two with faults) and
+# check_snapshot.py checks them with Debian's h5py. The same script checks real output:
+# /usr/bin/python3 tests/compat/check_snapshot.py OUT_DIR
 add_executable(compat_write_samples write_samples.cpp)
 target_link_libraries(compat_write_samples PRIVATE disph_io disph_warnings HDF5::HDF5)
 
@@ -23,6 +24,11 @@ add_test(NAME compat.h5py_finds_faults COMMAND ${DISPH_SYSTEM_PYTHON} ${_check} 
 set_tests_properties(compat.h5py_finds_faults PROPERTIES FIXTURES_REQUIRED disph_compat_samples LABELS compat
                      TIMEOUT 120 PASS_REGULAR_EXPRESSION "U_L exponent.*NoSuchDataset|NoSuchDataset.*U_L exponent")
 
+# Nor one that yt would not open with its SWIFT frontend: the older /Header Code and no /RuntimePars.
+add_test(NAME compat.h5py_finds_yt_faults COMMAND ${DISPH_SYSTEM_PYTHON} ${_check} ${_samples}/broken-for-yt)
+set_tests_properties(compat.h5py_finds_yt_faults PROPERTIES FIXTURES_REQUIRED disph_compat_samples LABELS compat
+                     TIMEOUT 120 PASS_REGULAR_EXPRESSION "Code is 'disph', expected \"SWIFT\".*RuntimePars: missing group")
+
 find_program(DISPH_XMLLINT xmllint)
 if(DISPH_XMLLINT)
   set(_xmf)
@@ -33,3 +39,17 @@ if(DISPH_XMLLINT)
   add_test(NAME compat.xmllint COMMAND ${DISPH_XMLLINT} --noout ${_xmf})
   set_tests_properties(compat.xmllint PROPERTIES FIXTURES_REQUIRED disph_compat_samples LABELS compat)
 endif()
+
+# yt itself on real snapshots of the iron–silicate scene, 2-D and 3-D: yt.load picks the SWIFT frontend, the
+# fields carry their units, and a ParticlePlot and a slice or projection are drawn (yt_load.py). Fails, with a
+# message, where /usr/bin/python3 has no yt. ParaView's XDMF reader is tried where pvpython is installed.
+set(_spacing_2d 10000)  # 20 x 40 particles
+set(_spacing_3d 20000)  # 10 x 10 x 20
+foreach(_dim 2d 3d)
+  add_test(NAME compat.yt_${_dim}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/yt_snapshots.sh $<TARGET_FILE:disph-run> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/yt-${_dim} rti-iron-silicate-${_dim}.json
+                   --set /regions/0/spacing=${_spacing_${_dim}} --set /regions/1/spacing=${_spacing_${_dim}}
+                   --set /stop/steps=3)
+  set_tests_properties(compat.yt_${_dim} PROPERTIES LABELS compat TIMEOUT 300)
+endforeach()
