@@ -108,6 +108,7 @@ int show_status(Context& ctx, const std::string& id, bool watch_job) {
 int list_jobs(Context& ctx, const std::string& state, int limit) {
     constexpr int page_max = 500;
     json jobs = json::array();
+    json next_cursor = nullptr;  // where the listing goes on past `limit`, as the API says it
     std::string cursor;
     while (static_cast<int>(jobs.size()) < limit) {
         const int page = std::min(page_max, limit - static_cast<int>(jobs.size()));
@@ -116,11 +117,13 @@ int list_jobs(Context& ctx, const std::string& state, int limit) {
         const json answer = ctx.api.call_json({"GET", target, {}, {}});
         for (const auto& job : answer.value("jobs", json::array())) jobs.push_back(job);
         const auto next = answer.find("next_cursor");
+        next_cursor = nullptr;
         if (next == answer.end() || !next->is_string() || answer.value("jobs", json::array()).empty()) break;
+        next_cursor = *next;
         cursor = next->get<std::string>();
     }
-    if (ctx.json) {
-        ctx.out << jobs.dump(2) << "\n";
+    if (ctx.json) {  // the API's shape: {"jobs": [...], "next_cursor": ...}, the pages joined
+        ctx.out << json{{"jobs", jobs}, {"next_cursor", next_cursor}}.dump(2) << "\n";
         return exit_ok;
     }
     ctx.out << header_row() << "\n";

@@ -78,6 +78,9 @@ $py -c 'import json,sys; j=json.load(open(sys.argv[1])); assert j["state"]=="suc
   && pass "status --json is the job resource" || fail "status --json"
 expect 0 "list" -- "${ctl[@]}" list --limit 5
 contains out "$id" "list shows the job"
+expect 0 "list --json" -- "${ctl[@]}" --json list --limit 5
+$py -c 'import json,sys; j=json.load(open(sys.argv[1])); assert set(j)=={"jobs","next_cursor"} and j["jobs"][0]["id"]==sys.argv[2]' "$work/out" "$id" \
+  && pass "list --json has the API's shape {jobs, next_cursor}" || fail "list --json: $(head -c 200 "$work/out")"
 expect 0 "list --state running" -- "${ctl[@]}" list --state running
 grep -q "$id" "$work/out" && fail "list --state running shows a finished job" || pass "list --state filters"
 expect 0 "logs" -- "${ctl[@]}" logs "$id"
