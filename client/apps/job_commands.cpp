@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "disph/client/exit_codes.hpp"
 #include "disph/client/job_format.hpp"
+#include "disph/scenario/json_bounds.hpp"
 #include "disph/scenario/scenario.hpp"
 
 namespace disph::client {
@@ -59,8 +60,14 @@ json read_spec(const std::string& file, const std::vector<std::string>& sets) {
         if (!in) throw std::runtime_error(file + ": cannot read the spec");
         text.assign(std::istreambuf_iterator<char>(in), {});
     }
-    json spec = json::parse(text, nullptr, false);
-    if (spec.is_discarded()) throw std::runtime_error(file + ": not valid JSON");
+    json spec;
+    try {
+        spec = json::parse(text);
+    } catch (const json::parse_error& e) {
+        throw std::runtime_error(file + ": not valid JSON (at " + json_position(text, e.byte) + ")");
+    } catch (const json::exception&) {
+        throw std::runtime_error(file + ": not valid JSON (a number out of range)");
+    }
     for (const auto& assignment : sets) {
         try {
             apply_override(spec, assignment);

@@ -89,8 +89,11 @@ std::variant<CheckedSpec, Problem> check_submission(const Request& req, const Li
         body = parse_json_bounded(req.body);
     } catch (const JsonDepthError& e) {
         return limit_problem("", "max_json_depth", max_json_depth + 1, max_json_depth, e.what());
-    } catch (const nlohmann::json::exception&) {  // a syntax error, or a number beyond double (4e1000)
-        return problem(400, "malformed-json", "Malformed JSON", "the request body is not valid JSON");
+    } catch (const nlohmann::json::parse_error& e) {
+        return problem(400, "malformed-json", "Malformed JSON",
+                       "the request body is not valid JSON (at " + json_position(req.body, e.byte) + ")");
+    } catch (const nlohmann::json::exception&) {  // a number beyond double (4e1000)
+        return problem(400, "malformed-json", "Malformed JSON", "the request body is not valid JSON (a number out of range)");
     }
     if (!body.is_object()) return spec_problem("", "the body must be a JSON object (a scenario spec)");
 

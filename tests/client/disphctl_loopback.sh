@@ -63,6 +63,9 @@ expect 1 "validate a spec with a bad value" -- "${ctl[@]}" validate "$work/tiny.
 contains err "422" "the 422 is printed"
 contains err "/stop/steps" "the error names its JSON pointer"
 [[ $(wc -l <"$work/err") -eq 1 ]] && pass "the error is one line" || fail "the error takes $(wc -l <"$work/err") lines"
+printf '{"name": "x",\n  "dimension": 2,\n  oops }' >"$work/malformed.json"
+expect 1 "validate a malformed spec" -- "${ctl[@]}" validate "$work/malformed.json"
+contains err "line 3, column 3" "the malformed spec's error says where"
 expect 0 "schema" -- "${ctl[@]}" schema
 contains out '"\$schema"' "schema prints the JSON schema"
 

@@ -104,6 +104,9 @@ def bad_input():
     good = json.dumps(tiny_spec()).encode()
     js = {"Content-Type": "application/json"}
     expect("POST", "/v1/jobs", b'{"name": ', js, 400, "malformed JSON")
+    _, _, prob = expect("POST", "/v1/validate", b'{"name": "x",\n  "dimension": 2,\n  oops }', js, 400, "malformed JSON, line 3")
+    check("line 3, column 3" in prob.get("detail", "") and "oops" not in prob.get("detail", ""),
+          f"the malformed-JSON problem says where (line 3, column 3) without echoing the body: {prob.get('detail', '')}")
     expect("POST", "/v1/jobs", good, {"Content-Type": "text/plain"}, 415, "Content-Type text/plain")
     expect("POST", "/v1/jobs", good, {}, 415, "no Content-Type")
     bad = tiny_spec()
