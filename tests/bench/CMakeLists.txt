@@ -48,35 +48,22 @@ endfunction()
 #  - E_kin may not rise by more than 1 % of E_kin(0) above its running minimum: an unforced viscous flow only
 #    loses kinetic energy, and what the weakly compressible liquid can hand back from compression is of order
 #    Mach^2 = 1 % of it.
-# Measured today with the default numerics at 64^2: rate -62 % / rebound 0.34 (Re 10), +106 % / 0.31 (Re 100):
-# the lattice under pressure stores the vortex's energy elastically and returns it (docs/rti.md, "The
-# restoring force"); with the correction the rates pass but the rebound is 0.019 (Re 10) and 0.63 (Re 100) at
-# 64^2 (Re 10 at 128^2: 0.001, both checks pass).
+# Measured with the default numerics (triangular lattice, gradient correction, shifting, the relative pressure force
+# of a closed container: docs/physics.md) at 64^2: rate -0.63 % / rebound 0 (Re 10), -0.43 % / 0 (Re 100). Before
+# the relative pressure force: -1.2 % / 0 and +0.4 % / 0.039; before shifting and the correction: -62 % / 0.34 and
+# +106 % / 0.31 (the lattice under pressure stored the vortex's energy elastically and returned it).
 disph_flow_test(tgv_re10 tgv-re10 64 --check error -0.05 0.05 --check rebound 0 0.01)
-# With the default numerics (hexagonal lattice, gradient correction, shifting) at 64^2: rate -1.2 % / rebound 0
-# (Re 10), +0.4 % / 0.0387 (Re 100). The Re 100 rebound misses the 1 % target: its bound is the measured value,
-# so that the test fails if it gets worse.
-disph_flow_test(tgv_re100 tgv-re100 64 --check error -0.05 0.05 --check rebound 0 0.039)
+disph_flow_test(tgv_re100 tgv-re100 64 --check error -0.05 0.05 --check rebound 0 0.01)
 # Poiseuille flow under p_b = 1e3 rho v_max^2/2, 20 across: the exact flow does not depend on p_b, so the error
 # must be that of the same operators at low pressure, 2.6e-3 at 20 (docs/verification-viscous.md); 1e-2 admits
-# four times that. Measured today: 0.21 (default numerics), 0.026 (gradient correction). No particle may cross
-# a wall.
-# With the default numerics (shifting on): 0.0997 (0.130 before closed boxes kept their volume), which misses the
-# 1e-2 target (without shifting 0.056, and on the square lattice without shifting 0.026: the shifting next to the
-# walls drives transverse motion, vy_rms 0.096 v_max; 0.093 at 40 across, not converging). The bound is the
-# measured value, so that the test fails if it gets worse.
-disph_flow_test(poiseuille_pb1e3 poiseuille-pb1e3 20 --check error 0 0.10 --check penetration_dx 0 0)
+# four times that. No particle may cross a wall. Measured with the default numerics: 1.07e-3 (with the absolute
+# pressure in the force 0.041, and 0.0997 with the walls on the cubic lattice under the triangular fluid).
+disph_flow_test(poiseuille_pb1e3 poiseuille-pb1e3 20 --check error 0 0.01 --check penetration_dx 0 0)
 # Lid-driven cavity at Re 100, 20^2, to t = 15 s: the run must finish with no particle beyond a wall, and the
 # centreline velocities must be within 0.05 U (RMS over the 30 interior points of Ghia et al. 1982) — a sixth
-# of what a fluid at rest scores (0.308), i.e. the lid must drive the vortex. Not from a measured convergence:
-# no label finishes with a flowing fluid today. Measured: the default numerics stop with eos-range at t = 12.8 s
-# after a particle crossed the lid (0.69 dx beyond it at t = 12 s); SSPH finishes at rest (0.308).
-# With the default numerics the run finishes with no particle beyond a wall, but the centreline error is 0.314
-# (0.381 before closed boxes kept their volume; target 0.05; a fluid at rest scores 0.308): the flow next to the
-# lid is noisy (unsteadiness 0.21), and a few particles at the upstream lid corner are torn open to rho ~ 0 (the
-# Tait liquid with p_b > B keeps p >= p_b - B there). The bound is the measured value, so that the test fails if
-# it gets worse.
-disph_flow_test(cavity_re100 cavity-re100 20 --check error 0 0.32 --check penetration_dx 0 0)
+# of what a fluid at rest scores (0.308), i.e. the lid must drive the vortex. Measured with the default numerics:
+# 0.029 (with the absolute pressure in the force 0.26: the lid dragged the fluid next to it at 3 % of its speed).
+disph_flow_test(cavity_re100 cavity-re100 20 --check error 0 0.05 --check penetration_dx 0 0)
 # Standing gravity wave, k d = pi/2, k A = 0.031, 20 particles over the depth: the frequency must be within 3 % of
 # linear theory (omega^2 = g k tanh(k d)). The nonlinear correction is of order (k A)^2 = 0.1 %; two other
 # discretisations of the same scene converge to linear theory: SSPH -4.7 % / -1.6 % (10 / 20 over the depth,

@@ -408,7 +408,9 @@ template <int Dim>
 bool Simulation<Dim>::relative_pressure_force(bool closed) const {
     switch (sc_.numerics.pressure_force) {
         case NumericsSpec::PressureForce::absolute: return false;
-        case NumericsSpec::PressureForce::automatic: return closed && sc_.numerics.shifting;
+        case NumericsSpec::PressureForce::automatic:  // ③ and SSPH: ④ kept the absolute force (docs/physics.md)
+            return closed && sc_.numerics.shifting &&
+                   (sc_.numerics.scheme == Scheme::disph_smoothed || sc_.numerics.scheme == Scheme::ssph);
         case NumericsSpec::PressureForce::relative:
             if (!closed)
                 throw SpecError("/numerics/pressure_force",

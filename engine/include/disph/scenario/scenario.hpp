@@ -126,7 +126,8 @@ struct NumericsSpec {
     double shifting_factor = 1.0;          // C_δ of the shifting displacement
     double wall_clearance = 0.1;           // fluid particles stay this many wall spacings inside a wall face
     // The pressure in the force: absolute P, or P − p_ref with p_ref the lowest initial fluid pressure; automatic
-    // chooses relative with shifting in a domain the fluid fills and closes on every side (docs/physics.md).
+    // chooses relative for ③ and SSPH with shifting in a domain the fluid fills and closes on every side
+    // (docs/physics.md).
     enum class PressureForce { automatic, absolute, relative } pressure_force = PressureForce::automatic;
     double iteration_tolerance = 1e-6;     // disph-iterative: relative change of p between iterations
     int iteration_max = 200;               // the map contracts by only ≈ 1 − P/K_T per iteration (docs/physics.md)
