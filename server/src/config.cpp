@@ -43,6 +43,7 @@ void apply_config(Config& c, const nlohmann::json& j) {
         take(*l, "max_particles", c.limits.max_particles);
         take(*l, "max_memory_bytes", c.limits.max_memory_bytes);
         take(*l, "max_steps", c.limits.max_steps);
+        take(*l, "max_output_bytes_per_job", c.limits.max_output_bytes_per_job);
         take(*l, "max_run_seconds", c.limits.max_run_seconds);
         take(*l, "max_queued", c.limits.max_queued);
         take(*l, "max_connections", c.limits.max_connections);

@@ -6,14 +6,17 @@
 #include "disph/server/crypto.hpp"
 #include "disph/server/handlers.hpp"
 #include "disph/sim/runner.hpp"
+#include "disph/sim/simulation.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <ctime>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
+#include <utility>
 
 namespace disph::server {
 
@@ -75,6 +78,38 @@ void clear_outputs(const fs::path& dir) {
     for (const auto& e : fs::directory_iterator(dir))
         if (e.path().filename() != "job.log") fs::remove_all(e.path());
 }
+
+// The bytes of a job's directory, for limits.max_output_bytes_per_job, without walking it at every check:
+// snapshots and their .xmf never change once renamed into place, so they are counted once (a resumed job's
+// at the start, then each as it is written); the files that grow are measured each time.
+class OutputUsage {
+  public:
+    explicit OutputUsage(const fs::path& dir) : dir_(dir) {
+        for (const auto& e : fs::directory_iterator(dir))
+            if (e.is_regular_file() && !grows(e.path().filename())) written_ += e.file_size();
+    }
+    void add_snapshot(const fs::path& file) {
+        written_ += fs::file_size(file) + size_of(fs::path(file).replace_extension(".xmf"));
+    }
+    std::uint64_t bytes() const {
+        std::uint64_t n = written_;
+        for (const char* name : growing) n += size_of(dir_ / name);
+        return n;
+    }
+
+  private:
+    static constexpr std::array growing = {"diagnostics.csv", "job.log", "snapshots.xmf"};
+    static bool grows(const fs::path& name) {
+        return std::find(growing.begin(), growing.end(), name.string()) != growing.end();
+    }
+    static std::uint64_t size_of(const fs::path& file) {
+        std::error_code ec;
+        const auto n = fs::file_size(file, ec);
+        return ec ? 0 : n;
+    }
+    fs::path dir_;
+    std::uint64_t written_ = 0;
+};
 
 std::string fixed(double v, int digits) {
     std::ostringstream os;
@@ -222,8 +257,22 @@ void JobRunner::run_claimed(Store& store, const ClaimedJob& job) {
         store.update_progress(job.id, progress);
         log.line(format_progress(p));
     };
+    OutputUsage usage(dir);
+    const std::uint64_t quota = config_.limits.max_output_bytes_per_job;
+    bool new_snapshot = false;
+    auto over_quota = [&]() -> std::optional<std::string> {
+        const std::uint64_t bytes = usage.bytes();
+        if (bytes <= quota) return std::nullopt;
+        return "the job directory holds " + std::to_string(bytes) + " bytes, over the server limit of " +
+               std::to_string(quota) + " (limits.max_output_bytes_per_job)";
+    };
+    auto enforce_quota = [&] {
+        if (const auto breach = over_quota()) throw SimulationError("output-quota", *breach);  // no further snapshot
+    };
     opt.on_snapshot = [&](const fs::path& file, double time, std::uint64_t step) {
         record(store, job.id, file, time, step);
+        usage.add_snapshot(file);
+        new_snapshot = true;
         log.line("wrote " + file.filename().string() + " (t = " + fixed(time, 6) + " s, step " + std::to_string(step) + ")");
     };
     const auto t0 = Clock::now();
@@ -231,12 +280,14 @@ void JobRunner::run_claimed(Store& store, const ClaimedJob& job) {
     bool cancel = false, over_time = false;
     opt.should_stop = [&] {
         if (stopping_) return true;
+        if (std::exchange(new_snapshot, false)) enforce_quota();  // a snapshot is the big step: at once
         const auto now = Clock::now();
         if (now - last_check < std::chrono::milliseconds(200)) return false;
         last_check = now;
         cancel = store.cancel_requested(job.id);
         over_time = config_.limits.max_run_seconds > 0 &&
                     std::chrono::duration<double>(now - t0).count() > config_.limits.max_run_seconds;
+        enforce_quota();  // the diagnostics and the log grow every step
         return cancel || over_time;
     };
 
@@ -260,6 +311,10 @@ void JobRunner::run_claimed(Store& store, const ClaimedJob& job) {
     if (res.particle_steps_per_second > 0) progress.updates_per_second = res.particle_steps_per_second;
     store.update_progress(job.id, progress);
     const std::string where = "t = " + fixed(res.time, 6) + " s, step " + std::to_string(res.steps);
+    if (const auto breach = res.ok() ? over_quota() : std::nullopt) {  // the run ended before a check saw it
+        res.stop_reason = "output-quota";
+        res.message = *breach;
+    }
     if (res.ok()) {
         log.line("successful (" + res.stop_reason + ") at " + where);
         store.finish(job.id, "successful", res.stop_reason, "finished at " + where);

@@ -58,7 +58,7 @@ std::optional<Problem> check_work(const Scenario& sc, const SizeBound& b, const 
 }
 
 // The limits on the spec's estimate (estimate_spec): particles (the fluid bounded above, the walls exact),
-// the cost model's memory, and the steps to /stop/time at the probe's initial time step.
+// the cost model's memory, the steps to /stop/time at the probe's initial time step, and the output.
 std::optional<Problem> check_estimate(const Estimate& e, const Scenario& sc, const Limits& limits, const std::string& prefix) {
     const std::uint64_t n = e.n_fluid + e.n_wall;
     if (n > limits.max_particles)
@@ -75,6 +75,14 @@ std::optional<Problem> check_estimate(const Estimate& e, const Scenario& sc, con
                              "the initial time step is " + seconds(e.dt) + " s (" + e.limiter + "): about " +
                                  count(static_cast<double>(e.steps)) + " steps to /stop/time, the server allows at most " +
                                  std::to_string(limits.max_steps));
+    if (e.output_bytes > limits.max_output_bytes_per_job)
+        return limit_problem(prefix + "/output", "max_output_bytes_per_job", static_cast<double>(e.output_bytes),
+                             static_cast<double>(limits.max_output_bytes_per_job),
+                             "the job would write up to " + std::to_string(e.output_bytes) + " bytes (" +
+                                 std::to_string(e.snapshots) + " snapshots of " + std::to_string(e.snapshot_bytes) +
+                                 " bytes and the diagnostics), the server allows at most " +
+                                 std::to_string(limits.max_output_bytes_per_job) +
+                                 " per job: fewer output times, fewer particles or a larger /output/diagnostics_every");
     return std::nullopt;
 }
 

@@ -2,7 +2,7 @@
 """Loopback tests of disphd against hostile requests and operator mishaps (standard library only).
 
 usage: disphd_hardening.py DISPHD SOURCE_DIR WORK_DIR GROUP
-GROUP: hostile-json | costly-specs | validate-cost | handler-timeout | stuck-queue | job-data | rate-limit | worker-faults | data-lock | restarts | disk-full | permissions | ownership |
+GROUP: hostile-json | costly-specs | validate-cost | handler-timeout | stuck-queue | job-data | rate-limit | worker-faults | data-lock | restarts | disk-full | output-quota | permissions | ownership |
        http-protocol | slowloris | kill-cycles
 Each group starts its own server in WORK_DIR/GROUP and prints what it checked.
 """
@@ -437,6 +437,59 @@ def disk_full():
 
 
 # ---------------------------------------------------------------------------------------------------
+def dir_bytes(path):
+    return sum(os.path.getsize(os.path.join(root, f)) for root, _, files in os.walk(path) for f in files)
+
+
+def output_quota():
+    """limits.max_output_bytes_per_job: a spec that would write more is refused from its estimate; a running job
+    whose directory grows past it (the limit was lowered while it waited) fails as output-quota, the next one runs."""
+    quota = 2_000_000
+    data = fresh("output-quota")
+    small_quota = write_config("output-quota-2mb", {"limits": {"max_output_bytes_per_job": quota}})
+    srv = Server(data, "--config", small_quota)
+    many = tiny_spec(t_end=1.0, interval=0.01)      # 101 snapshots of 160 particles, 136 kB each uncompressed
+    for path in ("/v1/validate", "/v1/jobs"):
+        t0 = time.time()
+        status, _, p = srv.json("POST", path, many)
+        check(status == 422 and p["type"] == "/problems/limit-exceeded" and p["limit"]["name"] == "max_output_bytes_per_job"
+              and p["errors"][0]["pointer"] == "/output" and p["limit"]["value"] > quota and time.time() - t0 < 1,
+              f"POST {path} of 101 snapshots over a 2 MB quota -> {status}: {p.get('detail', '')[:110]}")
+    status, _, v = srv.json("POST", "/v1/validate", tiny_spec(t_end=0.05, interval=0.01))
+    e = v["estimate"]
+    check(status == 200 and e["snapshots"] == 6 and 100 * 220 < e["snapshot_bytes"] and e["output_bytes"] <= quota,
+          f"6 snapshots fit -> 200: {e['snapshots']} x {e['snapshot_bytes']} B, {e['output_bytes']} B in all")
+    check(srv.stop() == 0, "SIGTERM -> exit 0")
+
+    srv = Server(data, "--config", write_config("output-quota-256mb", {"limits": {"max_output_bytes_per_job": 128 * quota}}))
+    blocker = tiny_spec(steps=10**7, name="blocker")
+    blocker["output"]["diagnostics_every"] = 10**6
+    _, _, b = srv.json("POST", "/v1/jobs", blocker)
+    srv.wait_state(b["id"], ("running",))
+    long = tiny_spec(t_end=3.0, interval=0.005, name="long")   # 601 snapshots, 92 MB
+    status, _, big = srv.json("POST", "/v1/jobs", long)
+    snapshot = srv.json("POST", "/v1/validate", long)[2]["estimate"]["snapshot_bytes"]
+    check(status == 201, "601 snapshots are accepted under a 256 MB quota")
+    check(srv.stop() == 0, "SIGTERM with it waiting -> exit 0")
+    srv = Server(data, "--config", small_quota)
+    srv.json("DELETE", f"/v1/jobs/{b['id']}")
+    j = srv.wait_state(big["id"], ("failed", "successful"), timeout=120)
+    check(j["state"] == "failed" and j["reason"] == "output-quota" and "max_output_bytes_per_job" in j["message"],
+          f"restarted with a 2 MB quota, the job fails: {j['reason']}: {j['message'][:100]}")
+    held = dir_bytes(os.path.join(data, "jobs", big["id"]))
+    _, _, lst = srv.json("GET", f"/v1/jobs/{big['id']}/snapshots")
+    check(quota < held < quota + 2 * snapshot and len(lst["snapshots"]) < 30,
+          f"it stopped within a snapshot of the quota: {held} bytes, {len(lst['snapshots'])} of 601 snapshots")
+    _, _, small = srv.json("POST", "/v1/jobs", tiny_spec(steps=5, name="after"))
+    check(srv.wait_state(small["id"], ("failed", "successful"))["state"] == "successful", "the next job runs")
+    status, _, health = srv.json("GET", "/healthz")
+    check(status == 200 and health["workers"]["alive"] == 1, f"/healthz: workers {health.get('workers')}")
+    metrics = srv.request("GET", "/metrics")[2].decode()
+    check('disph_jobs_failed{reason="output-quota"} 1' in metrics, "/metrics counts the failure by its reason")
+    check(srv.stop() == 0, "SIGTERM -> exit 0")
+
+
+# ---------------------------------------------------------------------------------------------------
 def permissions():
     data = fresh("permissions")
     srv = Server(data, preexec_fn=lambda: os.umask(0o022))
@@ -626,5 +679,5 @@ def kill_cycles():
 
 
 run({"hostile-json": hostile_json, "costly-specs": costly_specs, "validate-cost": validate_cost, "handler-timeout": handler_timeout, "stuck-queue": stuck_queue, "job-data": job_data, "rate-limit": rate_limit,
-     "worker-faults": worker_faults, "data-lock": data_lock, "restarts": restarts, "disk-full": disk_full, "permissions": permissions, "ownership": ownership,
+     "worker-faults": worker_faults, "data-lock": data_lock, "restarts": restarts, "disk-full": disk_full, "output-quota": output_quota, "permissions": permissions, "ownership": ownership,
      "http-protocol": http_protocol, "slowloris": slowloris, "kill-cycles": kill_cycles})

@@ -2,6 +2,7 @@
 // model does the rest.
 #include "disph/sim/estimate.hpp"
 
+#include "disph/io/snapshot_fields.hpp"
 #include "disph/kernels/kernel.hpp"
 #include "disph/neighbors/neighbor_list.hpp"
 #include "disph/parallel/thread_count.hpp"
@@ -191,17 +192,40 @@ std::pair<double, double> wall_lattice(const Scenario& sc) {
     return any_wall ? std::pair{extended, extended - inside} : std::pair{0.0, 0.0};
 }
 
-// The cost model's steps, time and memory for the counts, features and dt already in `e`.
+// The snapshots a run writes at most: t = 0, each output time it reaches, and the end unless that is an output
+// time (the last one is /stop/time when there is one).
+std::uint64_t snapshot_count(const Scenario& sc) { return output_times(sc).size() + (sc.stop.time > 0.0 ? 1 : 2); }
+
+// A snapshot's bytes besides its particle datasets and the spec: the header and metadata groups, each dataset's
+// attributes, its .xmf and its entry in snapshots.xmf (measured with fluid and walls: 96 kB in 3-D, 99 kB in 2-D).
+constexpr double snapshot_overhead_bytes = 112 * 1024;
+// The longest diagnostics row: 17 numbers of max_digits10 (at most 24 characters with sign, point and exponent),
+// two counters of at most 20 digits, the step, the limiter's name and 19 commas.
+constexpr double diagnostics_row_bytes = 512;
+
+// The job directory's snapshots and diagnostics for the counts and steps already in `e`.
+void predict_output(Estimate& e, const Scenario& sc) {
+    const double per_particle = static_cast<double>(sc.dimension == 2 ? io::snapshot_bytes_per_particle<2>()
+                                                                      : io::snapshot_bytes_per_particle<3>());
+    const double snapshot = static_cast<double>(e.n_fluid + e.n_wall) * per_particle + snapshot_overhead_bytes +
+                            static_cast<double>(sc.normalised.dump().size());
+    const double rows = static_cast<double>(e.steps) / sc.output.diagnostics_every + static_cast<double>(e.snapshots) + 1.0;
+    e.snapshot_bytes = saturated_count(snapshot);
+    e.output_bytes = saturated_count(static_cast<double>(e.snapshots) * snapshot + rows * diagnostics_row_bytes);
+}
+
+// The cost model's steps, time, memory and output for the counts, features and dt already in `e`.
 void predict(Estimate& e, const Scenario& sc, int threads) {
     const nlohmann::json& model = cost_model();
     e.model_version = model.at("version").get<std::string>();
     e.threads = effective_threads(threads);
     e.steps = steps_at_constant_dt(sc, e.dt);
+    e.snapshots = snapshot_count(sc);
     e.particle_steps = static_cast<double>(e.n_fluid) * static_cast<double>(e.steps);
     e.cost_per_particle_step = cost_per_particle_step(model, e.features);
     const double n_all = static_cast<double>(e.n_fluid + e.n_wall);
     const nlohmann::json& setup = model.at("setup_seconds");
-    const double snapshots = static_cast<double>(sc.stop.time > 0.0 ? output_times(sc).size() + 1 : 2);  // with t = 0
+    const auto snapshots = static_cast<double>(e.snapshots);
     const double setup_seconds = coefficient(setup, "base") + coefficient(setup, "per_particle") * n_all +
                                  coefficient(setup, "per_particle_snapshot") * n_all * snapshots;
     const double speedup = e.threads * model.at("parallel_efficiency").get<double>();
@@ -213,6 +237,7 @@ void predict(Estimate& e, const Scenario& sc, int threads) {
     e.cpu_seconds_rebuilt = setup_seconds + e.particle_steps * e.cost_per_particle_step_rebuilt;
     e.wall_seconds_rebuilt = setup_seconds + e.particle_steps * e.cost_per_particle_step_rebuilt / speedup;
     e.memory_bytes = saturated_count(memory_bytes(model, sc.dimension, n_all, e.features.neighbors));
+    predict_output(e, sc);
 }
 
 }  // namespace
@@ -303,6 +328,9 @@ nlohmann::json to_json(const Estimate& e) {
             {"steps", e.steps},
             {"particle_steps", e.particle_steps},
             {"memory_bytes", e.memory_bytes},
+            {"snapshots", e.snapshots},
+            {"snapshot_bytes", e.snapshot_bytes},
+            {"output_bytes", e.output_bytes},
             {"cost_per_particle_step", e.cost_per_particle_step},
             {"cpu_seconds", e.cpu_seconds},
             {"wall_seconds", e.wall_seconds},

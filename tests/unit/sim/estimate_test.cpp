@@ -56,6 +56,33 @@ TEST_CASE("Estimate: exact particle count and, at rest, the run's step count", "
     std::filesystem::remove_all(dir);
 }
 
+TEST_CASE("Estimate: the output bounds what a run writes into its directory", "[sim][estimate]") {
+    // Uncompressed, so that the bound must hold without deflate's help; 2-D and 3-D, with walls.
+    for (const auto& [file, sets] : std::vector<std::pair<std::string, std::vector<std::string>>>{
+             {"uniform-pressure-2d.json", {"/regions/0/spacing=100", "/stop/time=0.2", "/output/interval=0.05"}},
+             {"uniform-pressure-3d.json", {"/regions/0/spacing=100", "/stop/time=0.1", "/output/interval=0.05"}},
+             {"hydrostatic-column-2d.json", {"/stop={\"steps\": 30}", "/output/times=[0.01]"}}}) {
+        INFO(file);
+        json spec = example(file, sets);
+        spec["output"]["compression"] = 0;
+        const Scenario sc = parse_scenario(spec);
+        const Estimate e = estimate_run(sc, 1);
+        const auto dir = std::filesystem::temp_directory_path() / ("disph-output-" + std::to_string(::getpid()));
+        std::filesystem::remove_all(dir);
+        RunOptions opt;
+        opt.out_dir = dir;
+        opt.threads = 1;
+        const RunResult r = run_scenario(sc, opt);
+        REQUIRE(r.ok());
+        std::uintmax_t written = 0;
+        for (const auto& f : std::filesystem::directory_iterator(dir)) written += f.file_size();
+        CHECK(e.snapshots >= r.snapshots.size());
+        CHECK(e.output_bytes >= written);
+        CHECK(static_cast<double>(e.output_bytes) < 1.5 * static_cast<double>(written));  // a bound, not a guess
+        std::filesystem::remove_all(dir);
+    }
+}
+
 TEST_CASE("Estimate: a term switched on costs more, the resolution factor scales the particles", "[sim][estimate]") {
     const std::vector<std::string> base = {"/regions/0/spacing=100", "/physics/isothermal=false"};
     const Estimate plain = estimate_run(parse_scenario(example("uniform-pressure-2d.json", base)), 1);

@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <string_view>
+#include <type_traits>
 #include <utility>
 
 namespace disph::io {
@@ -107,6 +108,18 @@ void for_each_field(P& p, bool pbar_is_density, F&& f) {
     f(fields::velocity_divergence, p.divv);
     f(fields::velocity_curl, p.curlv);
     f(fields::balsara, p.balsara);
+}
+
+// The bytes of one particle's datasets before compression (Vec<Dim> fields are stored as 3 columns in 2-D too).
+template <int Dim>
+std::size_t snapshot_bytes_per_particle() {
+    const Particles<Dim> none;
+    std::size_t bytes = 0;
+    for_each_field(none, false, [&](const FieldInfo&, const auto& member) {
+        using T = typename std::decay_t<decltype(member)>::value_type;
+        bytes += std::is_same_v<T, Vec<Dim>> ? 3 * sizeof(double) : sizeof(T);
+    });
+    return bytes;
 }
 
 // Particle group names: fluid particles are GADGET type 0, wall particles type 2.

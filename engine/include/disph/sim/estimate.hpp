@@ -43,6 +43,10 @@ struct Estimate {
     double cost_per_particle_step_rebuilt = 0.0, cpu_seconds_rebuilt = 0.0, wall_seconds_rebuilt = 0.0;
     int threads = 1;
     std::uint64_t memory_bytes = 0;  // peak resident memory of disph-run
+    // What the run writes, at most: the snapshots at t = 0, at every output time and at the end (a checkpoint
+    // at a shutdown or cancel adds one), each with its particle datasets uncompressed, the spec and the
+    // XDMF files; output_bytes adds the diagnostics rows.
+    std::uint64_t snapshots = 0, snapshot_bytes = 0, output_bytes = 0;
     std::string model_version;
 };
 

@@ -27,7 +27,8 @@ struct RunOptions {
     int threads = 0;                                 // 0: OpenMP default
     std::function<void(const Progress&)> on_progress;  // called at most once a second
     // Checked once per step: true stops the run with stop_reason "cancelled" after a final snapshot,
-    // a checkpoint from which `restart` continues bitwise.
+    // a checkpoint from which `restart` continues bitwise. A SimulationError it throws ends the run with that
+    // error's reason and no further snapshot.
     std::function<bool()> should_stop;
     // Called after each snapshot is renamed into place (file, simulation time [s], step).
     std::function<void(const std::filesystem::path&, double, std::uint64_t)> on_snapshot;

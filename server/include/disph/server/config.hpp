@@ -15,6 +15,9 @@ struct Limits {
     std::uint64_t max_particles = 2'000'000;
     std::uint64_t max_memory_bytes = 4ull << 30;
     std::uint64_t max_steps = 10'000'000;
+    // The job directory (snapshots, diagnostics, log): the spec's estimate at submission, the directory while it runs.
+    // 16 GiB: 39 snapshots at max_particles (440 MB each uncompressed), or the diagnostics of max_steps (5 GB).
+    std::uint64_t max_output_bytes_per_job = 16ull << 30;
     double max_run_seconds = 0.0;              // 0 = none
     std::uint64_t max_queued = 1000;
     std::uint64_t max_connections = 256;
