@@ -1,10 +1,19 @@
 // The only translation unit that includes Beast (it is slow to compile).
 #include <utility>  // before Asio: Boost 1.74 uses std::exchange without including it
 
+// GCC 12 under -fsanitize=address reports a false -Wmaybe-uninitialized where Beast's basic_parser returns
+// boost::none from content_length_unchecked (an empty optional's storage, never read: GCC bug 80635).
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <boost/asio/connect.hpp>
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 #include <sys/socket.h>
 #include <sys/time.h>
 

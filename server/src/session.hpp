@@ -8,9 +8,18 @@
 
 #include <utility>  // before Asio (Boost 1.74 with GCC 12)
 
+// GCC 12 under -fsanitize=address reports a false -Wmaybe-uninitialized where Beast's basic_parser returns
+// boost::none from content_length_unchecked (an empty optional's storage, never read: GCC bug 80635).
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <boost/asio.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 
 #include <atomic>
 #include <chrono>
