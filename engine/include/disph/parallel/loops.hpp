@@ -49,7 +49,7 @@ inline int team_size() {
 // from Acc{}, added to Acc{} in block order (for two blocks the same as either order). The bits depend
 // on the team size only, also when `split` is false and the blocks run one after the other.
 template <class Acc, std::integral I, class Term>
-Acc block_sum(I n, bool split, Term&& term) {
+Acc block_sum(I n, [[maybe_unused]] bool split, Term&& term) {  // split: read by the OpenMP pragma only
     const int team = team_size();
     std::vector<Acc> partial(static_cast<std::size_t>(team));
 #pragma omp parallel for schedule(dynamic, 1) if (split)
