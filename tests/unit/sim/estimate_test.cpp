@@ -21,6 +21,16 @@ json example(const std::string& file, const std::vector<std::string>& sets) {
     return spec;
 }
 
+// Runs sc on one thread into a fresh temporary directory `name`-PID (removed by the caller).
+std::pair<RunResult, std::filesystem::path> run_in_temp(const Scenario& sc, const std::string& name) {
+    const auto dir = std::filesystem::temp_directory_path() / (name + "-" + std::to_string(::getpid()));
+    std::filesystem::remove_all(dir);
+    RunOptions opt;
+    opt.out_dir = dir;
+    opt.threads = 1;
+    return {run_scenario(sc, opt), dir};
+}
+
 }  // namespace
 
 TEST_CASE("Estimate: steps at a constant dt land on every output time like the runner", "[sim][estimate]") {
@@ -40,12 +50,7 @@ TEST_CASE("Estimate: exact particle count and, at rest, the run's step count", "
     const Scenario sc = parse_scenario(example("uniform-pressure-2d.json", {"/regions/0/spacing=100", "/stop/time=0.2",
                                                                             "/output/interval=0.05"}));
     const Estimate e = estimate_run(sc, 1);
-    const auto dir = std::filesystem::temp_directory_path() / ("disph-estimate-" + std::to_string(::getpid()));
-    std::filesystem::remove_all(dir);
-    RunOptions opt;
-    opt.out_dir = dir;
-    opt.threads = 1;
-    const RunResult r = run_scenario(sc, opt);
+    const auto [r, dir] = run_in_temp(sc, "disph-estimate");
     REQUIRE(r.ok());
     CHECK(e.n_fluid == r.n_fluid);
     CHECK(e.n_wall == r.n_wall);
@@ -67,12 +72,7 @@ TEST_CASE("Estimate: the output bounds what a run writes into its directory", "[
         spec["output"]["compression"] = 0;
         const Scenario sc = parse_scenario(spec);
         const Estimate e = estimate_run(sc, 1);
-        const auto dir = std::filesystem::temp_directory_path() / ("disph-output-" + std::to_string(::getpid()));
-        std::filesystem::remove_all(dir);
-        RunOptions opt;
-        opt.out_dir = dir;
-        opt.threads = 1;
-        const RunResult r = run_scenario(sc, opt);
+        const auto [r, dir] = run_in_temp(sc, "disph-output");
         REQUIRE(r.ok());
         std::uintmax_t written = 0;
         for (const auto& f : std::filesystem::directory_iterator(dir)) written += f.file_size();
