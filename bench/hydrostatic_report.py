@@ -61,45 +61,39 @@ for r in rows:
 TAIL = """
 ## Findings
 
-1. **At rest, no penetration.** With the free surface, ③ runs ten crossing times at 16, 32 and 64
-   rows and ④ at 16 and 32; ④ at 64 rows stops with `eos-range` at step 4115, shortly before the end
-   (③ needs 4175 steps), when a particle near the surface, held at the 1-bar pressure floor, expands to
-   5607 kg/m³, below the Kuwayama model's 5624 (the `stopped` column; physics.md, "Free surface and
-   p ≤ 0"). In every run that finishes no particle comes closer to the wall than 0.497 Δx (it starts at
-   0.5 Δx) and the spurious kinetic energy peaks at 2.0e-5 M g H or less (peak velocities ~10 m/s
-   against c_s ≈ 4400 m/s, Mach 2e-3). The kinetic energy comes from the column's first acoustic mode
-   (period ≈ 4H/c_s); the artificial viscosity damps it only slowly (late/peak 0.26–0.47 after ten
-   crossings).
-2. **A resolution-independent pressure offset: order ≈ 0.** The pressure settles ~5 % (③, 16 to 64
-   rows) or ~3 % (④, 16 and 32 rows) above the continuum column at every resolution; the error is
-   almost all bias (the column compresses by ~0.1 % of its height and its pressure rises everywhere).
-   It is the zeroth-order error of the kernel gradient on the lattice at fixed h/Δx (for ③ also the
-   lattice sum S = Σ ΔV W entering p̄), not a discretisation error that shrinks with Δx. Evidence:
-   changing the kernel at 32 rows moves it (③: +5.3 % Wendland C2 h = 1.3Δx, +3.7 % Wendland C4,
-   +1.5 % Wendland C2 h = 1.6Δx, −1.1 % cubic spline), changing Δx does not. The docs/numerics-notes.md §4.1
-   target (≲ 1 %) is therefore not met by the default kernel; the test that asks for it is
-   tagged `[!mayfail]`. Removing the offset needs a kernel-gradient correction (e.g.
-   normalising the gradient by the lattice's Σ ΔV x_ij ⊗ ∇W) or starting from the discrete
-   equilibrium (a damped relaxation run). The correction exists for ③
-   (`/numerics/gradient_correction`, docs/rti.md): it halves the free-surface offset (2.4 % at 16,
-   32 and 64 rows, still order 0: the settling at the surface, where M_i is far from I) and brings
-   the closed tank to 1.3 / 0.84 / 0.82 % (bias 0.08 % at 64 rows); hidden case
-   `[hydrostatic-corrected]` of `verification_tests`, not part of this sweep.
-3. **The growth of `max disp/Δx` with resolution** (free surface: absolute settling of a fixed
-   fraction of H, 0.04 → 0.09 → 0.17 Δx for ③ at 16 → 32 → 64 rows) is the lattice rearranging: the
-   cubic lattice under GPa pressures is linearly unstable at h = 1.3Δx (docs/uniform-pressure.md §4);
-   its e-folding time scales with Δx/c_s, so finer runs of the same duration see more of it. The ④ run
-   at 64 rows, shown as "–" because it stopped, had reached 0.50 Δx by then
-   (docs/verification-hydrostatic.csv keeps the values up to the stop), three times ③'s.
-4. **Closed tank (lid at 1 GPa).** The lid fixes the column's height, so the settling offset is
-   gone: the bias falls with resolution (③ 1.7 % → 0.4 % → 0.2 %, ④ 1.0 % → 0.2 % → 0.1 %,
-   16 → 32 → 64 rows), but the L1 error stalls at ~2.0 % (③) and ~1.1 % (④) from 32 rows on
-   (order ≈ 0 between 32 and 64): what remains is pressure noise of the rearranging lattice, not
-   a smooth discretisation error. `ssph` has a 22 % error at every resolution: summation density
-   on the lattice is off by the lattice sum S − 1 (the same as `P_iter = P + K_T (S − 1)` of
-   docs/uniform-pressure.md §3), and a stiff liquid turns that into ~1 GPa of pressure.
-   `disph-iterative` stops at step 0 (no convergence in 200 iterations; the fixed-point map
-   contracts by only 1 − P/K_T ≈ 0.99 per iteration at 1 GPa), so ① is not compared.
+Today's defaults for ③ (`disph-smoothed`) include the kernel-gradient correction (fixed h) and particle shifting,
+and in the closed tank the relative pressure force (docs/physics.md, "Default numerics"); the scene keeps its
+cubic lattice, so its walls are the same as before.
+
+1. **At rest, no penetration.** With the free surface, ③ and ④ run ten crossing times at 16, 32 and 64
+   rows (④ at 64 rows used to stop with `eos-range` at step 4115, a particle at the 1-bar floor stretched
+   below the Kuwayama model's 5624 kg/m³; since densities are held at the floor's, docs/physics.md "Free
+   surface and p ≤ 0", it finishes). No particle comes closer to the wall than 0.494 Δx (it starts at
+   0.5 Δx), and the spurious kinetic energy peaks at 6.8e-6 M g H or less (Mach ~1e-3): the column's
+   first acoustic mode (period ≈ 4H/c_s), slowly damped by the artificial viscosity.
+2. **With the free surface, a resolution-independent pressure offset: order ≈ 0.** ③ settles 2.4 % above
+   the continuum column at 16, 32 and 64 rows, ④ 3.0–3.3 %; the error is almost all bias (the column
+   compresses slightly and its pressure rises everywhere). It is the zeroth-order error of the kernel
+   gradient on the lattice at fixed h/Δx, not a discretisation error that shrinks with Δx: without the
+   correction ③ sat at 5.3–5.5 %, and changing the kernel at 32 rows moved it (+5.3 % Wendland C2
+   h = 1.3Δx, +3.7 % Wendland C4, +1.5 % Wendland C2 h = 1.6Δx, −1.1 % cubic spline) where changing Δx
+   did not. With the correction what is left is the settling at the surface, where M_i is far from I.
+   The docs/numerics-notes.md §4.1 target (≲ 1 %) is not met; the test that asks for it is tagged
+   `[!mayfail]` and is not counted as a check.
+3. **The growth of `max disp/Δx` with resolution** (free surface, ③: 0.017 → 0.036 → 0.075 Δx at 16 → 32
+   → 64 rows) is the lattice rearranging: the cubic lattice under GPa pressures is linearly unstable at
+   h = 1.3Δx (docs/uniform-pressure.md §4); its e-folding time scales with Δx/c_s, so finer runs of the
+   same duration see more of it.
+4. **Closed tank (lid at 1 GPa).** The lid fixes the column's height, so the settling offset is gone. ③
+   with the relative pressure force (the default in a closed container) converges: 4.5 / 3.0 / 1.4 % at
+   16 / 32 / 64 rows (orders 0.6 and 1.1). With the absolute pressure (the previous version of this page,
+   before the relative force existed) it stalled at 2.3 / 2.0 / 2.0 %: better at 16 and 32 rows, worse at 64. ④ keeps
+   the absolute pressure (`auto` leaves it alone: with the relative force it stopped at 16 rows) and
+   measures 1.3 / 1.1 / 1.1 %, order ≈ 0 from 32 rows on (pressure noise of the rearranging lattice).
+   `ssph` has a 22 % error at every resolution: summation density on the lattice is off by the lattice
+   sum S − 1 (the same as `P_iter = P + K_T (S − 1)` of docs/uniform-pressure.md §3), and a stiff liquid
+   turns that into ~1 GPa. `disph-iterative` stops at step 0 (no convergence in 200 iterations; the
+   fixed-point map contracts by only 1 − P/K_T ≈ 0.99 per iteration at 1 GPa), so ① is not compared.
 5. **Free surface with ① or SSPH** stops at step 0, for the reasons in docs/physics.md ("Free
    surface and p ≤ 0"): SSPH's summation density at the surface is below the liquid's 1-bar
    density (5480 kg/m³, outside the Kuwayama range), ①'s fixed point does not converge.
@@ -112,16 +106,14 @@ The default suite runs ③ and ④ with the free surface at 16 and 32 rows and h
 - **no particle reaches the wall**: y_i > Δx/4 at all times. The first row starts at Δx/2, so this
   allows half of the gap to close; measured: 0.497 Δx, the lowest particle comes 0.003 Δx closer;
 - **spurious kinetic energy** below 1e-4 M g H, and its mean over the last tenth below 0.75 of its
-  peak (it decays: measured 0.26–0.47; a growing mode puts it near 1). An oscillation of the whole column with ~1 % of Δx amplitude gives ~1e-5; measured
-  peaks 1.9–2.0e-5 (③) and 6.3–6.5e-6 (④), so the bound is 5 (③) to 15 (④) times the measured value;
-- **pressure error** below 7 %: ③ sits at 5.3–5.5 % at every resolution (the lattice offset of
-  Finding 2), so 7 % catches a drift or an instability on top of the offset but not the offset
-  itself; ④ (3.1–3.3 %) is held to the same bound, twice its measured error.
+  peak (it decays; a growing mode puts it near 1). An oscillation of the whole column with ~1 % of Δx
+  amplitude gives ~1e-5; measured peaks 3.5–3.8e-6 (③) and 6.2–6.5e-6 (④);
+- **pressure error** below 7 %: ③ sits at 2.4 % and ④ at 3.0–3.3 % at every resolution (the lattice offset
+  of Finding 2), so 7 % catches a drift or an instability on top of the offset but not the offset itself.
 
 The docs/numerics-notes.md §4.1 target, p error < 1 % for ③ at 32 rows, is a separate case tagged `[!mayfail]`:
-it fails (5.3 %) until the offset of Finding 2 is removed. The 64-row runs are not in the default
-suite (each costs about eight 32-row runs: four times the particles, twice the steps); ④ at 64 rows
-would fail the first check (Finding 1).
+it fails (2.4 %) until the offset of Finding 2 is removed. The 64-row runs are not in the default suite (each
+costs about eight 32-row runs: four times the particles, twice the steps).
 """
 out.append(TAIL)
 open(os.path.join(ROOT, "docs", "verification-hydrostatic.md"), "w").write("\n".join(out) + "\n")

@@ -67,8 +67,8 @@ disph_flow_test(cavity_re100 cavity-re100 20 --check error 0 0.05 --check penetr
 # Standing gravity wave, k d = pi/2, k A = 0.031, 20 particles over the depth: the frequency must be within 3 % of
 # linear theory (omega^2 = g k tanh(k d)). The nonlinear correction is of order (k A)^2 = 0.1 %; two other
 # discretisations of the same scene converge to linear theory: SSPH -4.7 % / -1.6 % (10 / 20 over the depth,
-# order 1.6), the kernel-gradient correction -2.6 % / +0.8 %. Measured today with the default numerics: +6.8 % /
-# +8.6 % / +5.9 % at 10 / 20 / 40 (not converging to linear theory).
+# order 1.6), the kernel-gradient correction -2.6 % / +0.8 %. Measured with the default numerics: -1.6 % / -0.96 %
+# at 10 / 20 (the old defaults +6.8 % / +8.6 % / +5.9 % at 10 / 20 / 40, not converging to linear theory).
 disph_flow_test(standing_wave standing-wave 20 --check error -0.03 0.03)
 # 2-D dam break, 20 particles across the column: the surge front, averaged over the Martin & Moyce (1952) points
 # (T <= 3.35), must lie between 0.1 a behind and 0.5 a ahead of them. Behind: the experiment's front is slowed by
@@ -78,7 +78,8 @@ disph_flow_test(standing_wave standing-wave 20 --check error -0.03 0.03)
 # The continuity schemes used to let the liquid along the back wall stretch without limit (the release's
 # rarefaction reflected there asks for tension, and the pressure floor refuses it): the default numerics stopped
 # with a negative density before the surge crossed the tank. With the density held at the floor's (docs/physics.md,
-# "Free surface and p <= 0") the default numerics measure +0.114 (20) and +0.099 (40).
+# "Free surface and p <= 0") the default numerics measure +0.175 (20), +0.127 (40) and +0.096 (80) (+0.114 and
+# +0.099 at 20 and 40 with the walls on the cubic lattice under the triangular fluid).
 disph_flow_test(dam_break dam-break 20 --check error -0.1 0.5)
 # The measuring parts of bench/flows on synthetic data with known answers (reference tables, series solution,
 # surface mode, interpolation, fits, the results table's keys); no disph-run, about a second.
