@@ -163,13 +163,18 @@ def check_header(f, fname, index, problems):
     return {"values": values, "strings": strings}
 
 
-def check_metadata_groups(f, fname, problems):
-    where = f"{fname}:/Units"
-    if problems.require("Units" in f, where, "missing group"):
+def check_unit_group(f, fname, group, problems):
+    """A group of the SI unit attributes (Units, InternalCodeUnits): every one present with its cgs value."""
+    where = f"{fname}:/{group}"
+    if problems.require(group in f, where, "missing group"):
         for name, expected in zip(UNIT_NAMES, UNIT_VALUES):
-            value = numeric_attr(f["Units"], name, "f", 8, (1,), where, problems)
+            value = numeric_attr(f[group], name, "f", 8, (1,), where, problems)
             if value is not None:
                 problems.require(value[0] == expected, where, f'"{name}" is {value[0]}, expected {expected}')
+
+
+def check_metadata_groups(f, fname, problems):
+    check_unit_group(f, fname, "Units", problems)
     where = f"{fname}:/Parameters"
     if problems.require("Parameters" in f, where, "missing group"):
         params = f["Parameters"]
@@ -199,12 +204,7 @@ def check_metadata_groups(f, fname, problems):
         value = numeric_attr(f[group], name, "i", 4, (1,), where, problems)
         if value is not None and expected is not None:
             problems.require(int(value[0]) == expected, where, f'"{name}" is {value[0]}, expected {expected}')
-    where = f"{fname}:/InternalCodeUnits"
-    if problems.require("InternalCodeUnits" in f, where, "missing group"):
-        for name, expected in zip(UNIT_NAMES, UNIT_VALUES):
-            value = numeric_attr(f["InternalCodeUnits"], name, "f", 8, (1,), where, problems)
-            if value is not None:
-                problems.require(value[0] == expected, where, f'"{name}" is {value[0]}, expected {expected}')
+    check_unit_group(f, fname, "InternalCodeUnits", problems)
     if "RuntimePars" in f and "Header" in f and "Periodic" in f["Header"].attrs and "Dimension" in f["Header"].attrs:
         dim = int(f["Header"].attrs["Dimension"][0])
         everywhere = int(all(f["Header"].attrs["Periodic"][:dim]))
