@@ -497,28 +497,33 @@ WALL_MEASURES_TEXT = (
 # What a section's runs showed, printed under its heading: measured numbers, so revise them with the table.
 SECTION_NOTES = {
     "Walls: long runs of slow viscous flow": [
-        "Measured 2026-12-20 on the runs of the table below. No run put a fluid particle beyond a wall face, with "
-        "either numerics, and none stopped with `wall-penetration`. With the defaults every long run reaches 20 000 "
-        "steps:",
+        "Measured 2026-12-20 on the runs of the table below, with the walls on the fluid's lattice and the relative "
+        "pressure force of a closed container (docs/physics.md). No run put a fluid particle beyond a wall face, with "
+        "either numerics, and none stopped with `wall-penetration`. Every long run reaches 20 000 steps:",
         "",
         "* The closed boxes keep their mean pressure (docs/physics.md, \"Closed containers keep their volume\"): over "
-        "20 000 steps the diapir's goes from 19.6 to 19.9 Pa, the cavity's from 10.0 to 10.0 Pa and the seiche's from "
-        "43.2 to 43.2 Pa. Before that rule the diapir's fell to 13.7 Pa and it stopped with `non-positive-pressure` at "
+        "20 000 steps the diapir's goes from 19.6 to 19.7 Pa, the cavity's from 10.0 to 10.0 Pa and the seiche's from "
+        "43.1 to 43.2 Pa. Before that rule the diapir's fell to 13.7 Pa and it stopped with `non-positive-pressure` at "
         "step 14 832, the seiche's fell to 34.7 Pa, and the cavity stopped at step 4628. The rule acts only with "
-        "shifting: the old numerics' cavity still loses pressure (10 to 1.8 Pa) and stops with "
-        "`non-positive-pressure` at step 9856, where the lid pulls the liquid away from the upstream wall.",
+        "shifting: the old numerics' cavity loses pressure (10 to 3.7 Pa).",
+        "* The cavity scene has a pressure floor of 1 Pa since its walls continue the fluid's lattice: the lid pulls "
+        "the liquid away from the upstream side wall faster than its 10 Pa can follow (P = 0 at 0.84 ρ0), and without "
+        "the floor both numerics stop with `non-positive-pressure` within about 100 steps; the cubic walls under the "
+        "triangular fluid used to push that particle back (bench/stability-scenes/lid-cavity-2d.json says why).",
         "* The liquid under an empty space in the closed box (the slosh) was unstable at its surface with either "
         "numerics, and the defaults stopped with `eos-range` (ρ < 0) at step 6685: the surface particles were "
         "stretched below the pressure floor. With the density held at the floor's (docs/physics.md, \"Free surface "
-        "and p ≤ 0\") both numerics finish at max Mach 0.015; the mean pressure goes from 2473 to 2457 Pa with the "
-        "defaults and from 2463 to 3191 Pa with the old numerics.",
-        "* The guard: with the defaults it stops at most one particle in a step (the cavity in 306 of 20 000 steps, "
-        "the slosh in 11); with the old numerics (clearance 0) it stops up to 31 at once in the cavity, in 9153 of its "
-        "9856 steps, some on the face (closest approach 0).",
+        "and p ≤ 0\") both numerics finish (max Mach 0.02 and 0.026). With the walls on the fluid's lattice the defaults' mean "
+        "pressure falls from 2473 to 1527 Pa over the 20 000 steps (it held 2457 Pa with the cubic walls; not yet "
+        "explained: the liquid is not a closed container, so neither the volume rule nor the relative force acts); "
+        "the old numerics go from 2463 to 2746 Pa.",
+        "* The guard: with the defaults it stops at most one particle in a step (the cavity in 107 of 20 000 steps, "
+        "no other scene); with the old numerics (clearance 0) it stops up to 42 at once in the cavity, in 19 097 of "
+        "its 20 000 steps.",
         "* With the old numerics the diapir hardly moves (largest speed 1e-2 m/s, against 5e-2 m/s with the "
         "defaults): the square lattice's shear stiffness holds the Rayleigh–Taylor growth back (docs/rti.md).",
-        "* The seiche with the defaults has a start transient: one particle reaches 0.78 m/s at step 12 (the start "
-        "velocity is at most 0.1 m/s), hence its max Mach 0.037."],
+        "* The seiche's start transient with the cubic walls (one particle at 0.78 m/s at step 12, max Mach 0.037) is "
+        "gone with walls on the fluid's lattice: max Mach 0.0055 over 2000 steps."],
 }
 
 
