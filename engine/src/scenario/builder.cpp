@@ -193,12 +193,6 @@ class Columns {
     std::map<std::array<double, 2>, HydrostaticColumn> columns_;
 };
 
-// (volume per particle)^(1/D): the spacing itself on a cubic lattice.
-template <int Dim>
-double mean_spacing(const RegionSpec& r, double V) {
-    if (r.lattice == Lattice::cubic || r.lattice == Lattice::relaxed) return r.spacing;
-    return Dim == 2 ? std::sqrt(V) : std::cbrt(V);
-}
 
 // Relaxes the points of the regions with the relaxed lattice (relaxation.hpp): each stays inside its region and
 // outside the later regions that replace it; wall faces mirror them.
@@ -343,7 +337,7 @@ Particles<Dim> build_fluid(const Scenario& s, const std::vector<std::unique_ptr<
         out.T[p] = T;
         out.rho[p] = rho;
         out.m[p] = rho * V;
-        out.h[p] = s.numerics.h_factor * mean_spacing<Dim>(r, V);
+        out.h[p] = s.numerics.h_factor * lattice_mean_spacing(Dim, r.lattice, r.spacing, V);
         out.material[p] = r.material_index;
         out.id[p] = p;
     }

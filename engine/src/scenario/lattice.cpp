@@ -38,6 +38,11 @@ double lattice_volume(int dim, Lattice lattice, double dx) {
     return dim == 2 ? 0.5 * sqrt3 * dx * dx : dx * dx * dx / std::sqrt(2.0);  // hcp and fcc pack alike
 }
 
+double lattice_mean_spacing(int dim, Lattice lattice, double dx, double volume) {
+    if (lattice == Lattice::cubic || lattice == Lattice::relaxed) return dx;
+    return dim == 2 ? std::sqrt(volume) : std::cbrt(volume);
+}
+
 double lattice_period(int dim, Lattice lattice, double dx, int axis) {
     if (axis < 0 || axis >= dim) throw std::invalid_argument("lattice_period: axis out of range");
     if (lattice == Lattice::face_centred) return 2.0 * fc_step(dx);  // the cube edge dx sqrt(2)

@@ -93,8 +93,7 @@ void for_each_slab(const Scenario& s, const WallLattice& w, F&& f) {
 }  // namespace
 
 double WallLattice::mean_spacing(int dim) const {
-    if (lattice == Lattice::cubic || lattice == Lattice::relaxed) return spacing;
-    return std::pow(point_volume(dim, *this), 1.0 / dim);
+    return lattice_mean_spacing(dim, lattice, spacing, point_volume(dim, *this));
 }
 
 WallLattice wall_lattice(const Scenario& s, double spacing_hint, double h_max_hint) {
@@ -121,8 +120,7 @@ WallLattice wall_lattice(const Scenario& s, double spacing_hint, double h_max_hi
     for (const auto& r : s.regions) {
         const LatticeStretch st = region_stretch(s, r);
         const double V = lattice_volume(s.dimension, r.lattice, r.spacing) * st[0] * st[1] * st[2];
-        const double mean = r.lattice == Lattice::cubic || r.lattice == Lattice::relaxed ? r.spacing : std::pow(V, 1.0 / s.dimension);
-        h_max = std::max(h_max, s.numerics.h_factor * mean);
+        h_max = std::max(h_max, s.numerics.h_factor * lattice_mean_spacing(s.dimension, r.lattice, r.spacing, V));
     }
     const double auto_layers = std::ceil(2.0 * h_max / w.spacing - 1e-9);
     for (int k = 0; k < s.dimension; ++k) {

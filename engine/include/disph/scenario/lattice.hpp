@@ -27,6 +27,10 @@ using Lattice = RegionSpec::Lattice;
 // dx^2 (centred square).
 double lattice_volume(int dim, Lattice lattice, double dx);
 
+// (volume per point)^(1/D) of a lattice whose points each hold `volume` (stretch included): the spacing itself on
+// the cubic lattice and the glass made from it. A particle's h is h_factor times this.
+double lattice_mean_spacing(int dim, Lattice lattice, double dx, double volume);
+
 // The distance between neighbouring rows of the lattice's points along `axis` (before a stretch): dx for the
 // cubic lattice and along axis 0 of the hexagonal one, dx sqrt(3)/2 between its rows, dx sqrt(2/3) between its
 // layers, dx/sqrt(2) for the face-centred one (whose points are half of that cubic lattice's).
