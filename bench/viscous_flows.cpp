@@ -45,13 +45,19 @@ int main(int argc, char** argv) {
         rows.push_back({"slab-conduction", n, test::slab_error(n)});
         std::cerr << "n = " << n << " done\n";
     }
-    // Ablation: the plain Brookshaw sums (no second-moment normalisation), up to n = 40.
-    const std::vector<std::string> plain = {"/numerics/laplacian_normalisation=false"};
-    for (int n = 10; n <= std::min(n_max, 40); n *= 2) {
-        rows.push_back({"poiseuille (plain sums)", n, test::channel_error(test::Flow::poiseuille, n, plain)});
-        rows.push_back({"couette (plain sums)", n, test::channel_error(test::Flow::couette, n, plain)});
-        rows.push_back({"slab-conduction (plain sums)", n, test::slab_error(n, plain)});
-    }
+    // Ablations up to n = 40: the plain Brookshaw sums (no second-moment normalisation), and the numerics before
+    // today's defaults (docs/physics.md, "Default numerics"; the scenes already ask for the square lattice).
+    const std::vector<std::pair<std::string, std::vector<std::string>>> ablations = {
+        {" (plain sums)", {"/numerics/laplacian_normalisation=false"}},
+        {" (old numerics)",
+         {"/numerics/shifting=false", "/numerics/gradient_correction=false", "/numerics/pressure_force=\"absolute\"",
+          "/numerics/wall_clearance=0"}}};
+    for (const auto& [suffix, sets] : ablations)
+        for (int n = 10; n <= std::min(n_max, 40); n *= 2) {
+            rows.push_back({"poiseuille" + suffix, n, test::channel_error(test::Flow::poiseuille, n, sets)});
+            rows.push_back({"couette" + suffix, n, test::channel_error(test::Flow::couette, n, sets)});
+            rows.push_back({"slab-conduction" + suffix, n, test::slab_error(n, sets)});
+        }
 
     // η = 1e19 Pa s Couette across 100 km (test::mantle_couette_setup), n = 20.
     const test::ChannelSetup mantle = test::mantle_couette_setup();
@@ -90,13 +96,17 @@ int main(int argc, char** argv) {
     md << "# Viscous flow and heat conduction: verification\n\n"
        << "Written by `build/bench/disph-viscous-flows` (bench/viscous_flows.cpp); numbers below are from that run.\n"
        << "Scenes and analytic answers: tests/support/viscous_flows.hpp (docs/numerics-notes.md §4.5, §4.6). 2-D, Wendland C2,\n"
-       << "h = 1.3 Δx, disph-smoothed, no artificial viscosity, Tait liquid; n particles across the channel/slab,\n"
+       << "h = 1.3 Δx, disph-smoothed, no artificial viscosity, Tait liquid on the square lattice the scenes ask for, the\n"
+       << "default numerics otherwise (docs/physics.md, \"Default numerics\": gradient correction, shifting and, in the\n"
+       << "channels, which the fluid fills and closes, the relative pressure force); \"old numerics\" rows switch those\n"
+       << "off (shifting, correction, absolute force, wall clearance 0). n particles across the channel/slab,\n"
        << "8 along the periodic direction. Error: RMS over particles of (numerical − series)/scale, the largest of\n"
        << "the three sample times (channel: t = 0.1, 0.3, 1 L²/ν, scale v_max; slab: κt/L² = 0.02, 0.05, 0.1,\n"
        << "scale T0 − Tb). Order: log2 of the error ratio between successive resolutions.\n\n"
        << "| case | n | RMS error | order | steps | wall time [s] |\n|---|---|---|---|---|---|\n";
     for (const char* c : {"poiseuille", "couette", "slab-conduction", "poiseuille (plain sums)", "couette (plain sums)",
-                          "slab-conduction (plain sums)"}) {
+                          "slab-conduction (plain sums)", "poiseuille (old numerics)", "couette (old numerics)",
+                          "slab-conduction (old numerics)"}) {
         double prev = 0.0;
         for (const auto& r : rows) {
             if (r.the_case != c) continue;
@@ -113,7 +123,8 @@ int main(int argc, char** argv) {
        << "that from the first order of a Shepard wall value (measured 0.9–1.0) and from the stalled plain sums;\n"
        << "1e-3 at 40 lies below every plain-sum error and above the measured errors with the margin in the\n"
        << "table (the runs are deterministic, so the margin only absorbs compiler and library differences).\n"
-       << "n = 80 is not tested: the channel flows stall there (the sliding rows, physics.md \"Verification\").\n\n"
+       << "n = 80 is not tested (its runs take half a minute each); with the old numerics the channel flows stalled\n"
+       << "there (the sliding rows, physics.md \"Verification\"), with the defaults they converge at order 1.2–1.5.\n\n"
        << "| case | error at 40 | plain sums | bound | order 20 → 40 | plain sums | bound |\n"
        << "|---|---|---|---|---|---|---|\n";
     const auto error_at = [&](const std::string& c, int n) {
@@ -127,6 +138,16 @@ int main(int argc, char** argv) {
            << fmt(std::log2(error_at(c, 20) / error_at(c, 40)), 2) << " | "
            << fmt(std::log2(error_at(plain_c, 20) / error_at(plain_c, 40)), 2) << " | 1.5 |\n";
     }
+    md << "\n## Default numerics against the old ones\n\n"
+       << "The same scenes with the numerics before today's defaults (the \"old numerics\" rows). The defaults cost\n"
+       << "the channel flows a little at n = 40 and remove the stall at n = 80 (the old numerics measured 9.7e-4 for\n"
+       << "Poiseuille and 1.1e-4 for Couette there). Switched off one at a time (2026-12-20, Poiseuille at 40): shifting\n"
+       << "accounts for 9.2e-4 → 7.6e-4 and the relative pressure force for 9.2e-4 → 7.3e-4; the gradient correction\n"
+       << "changes it by less than 0.1 %. Conduction in the slab does not move.\n\n"
+       << "| case | error at 40, defaults | old numerics | defaults / old |\n|---|---|---|---|\n";
+    for (const std::string c : {"poiseuille", "couette", "slab-conduction"})
+        md << "| " << c << " | " << fmt(error_at(c, 40)) << " | " << fmt(error_at(c + " (old numerics)", 40)) << " | "
+           << fmt(error_at(c, 40) / error_at(c + " (old numerics)", 40), 3) << " |\n";
     md << "\n## η = 1e19 Pa s: explicit against the variable inertia method\n\n"
        << "Couette flow across L = 100 km, top wall at 1e-9 m/s, ρ = 1000 kg/m³, Tait c0 = 1 km/s, n = 20. With the\n"
        << "inertia factor ξ the flow is the physical one with ν/ξ (so times scale by ξ; the error is against the series\n"
