@@ -81,6 +81,7 @@ json numerics(const NumericsSpec& n) {
               {"shifting", n.shifting},
               {"shifting_factor", n.shifting_factor},
               {"wall_clearance", n.wall_clearance},
+              {"density_diffusion", n.density_diffusion},
               {"pressure_force", name_of(pressure_force_names, n.pressure_force)},
               {"iteration", {{"tolerance", n.iteration_tolerance}, {"max_iterations", n.iteration_max}}},
               {"pressure_floor", n.pressure_floor},

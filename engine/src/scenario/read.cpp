@@ -174,6 +174,7 @@ NumericsSpec read_numerics(const json& j) {
     read(j, "shifting", n.shifting);
     read(j, "shifting_factor", n.shifting_factor);
     read(j, "wall_clearance", n.wall_clearance);
+    read(j, "density_diffusion", n.density_diffusion);
     read_enum(j, "pressure_force", pressure_force_names, n.pressure_force);
     if (const auto it = j.find("iteration"); it != j.end()) {
         read(*it, "tolerance", n.iteration_tolerance);

@@ -230,6 +230,15 @@ void check_gradient_correction(const Scenario& s) {
         throw SpecError("/numerics/gradient_correction", "needs smoothing_length fixed");
 }
 
+// The term is added to the continuity equation: the other schemes have none (their ρ follows the positions).
+void check_density_diffusion(const Scenario& s) {
+    if (s.numerics.density_diffusion > 0.0 && s.numerics.scheme != Scheme::disph_smoothed &&
+        s.numerics.scheme != Scheme::disph_raw)
+        throw SpecError("/numerics/density_diffusion",
+                        "needs a continuity scheme (disph-smoothed or disph-raw): ssph and disph-iterative compute the "
+                        "density from the particle positions");
+}
+
 void check_run_length(const Scenario& s) {
     if (!(s.stop.time > 0.0) && s.stop.steps == 0)
         throw SpecError("/stop", "give a stop condition: time > 0 or steps > 0");
@@ -257,6 +266,7 @@ void check_semantics(Scenario& s) {
     check_column(s);
     check_free_surface(s);
     check_gradient_correction(s);
+    check_density_diffusion(s);
     check_run_length(s);
 }
 

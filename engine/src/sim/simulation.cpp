@@ -98,6 +98,7 @@ Simulation<Dim>::Simulation(const Scenario& sc, Particles<Dim> particles, bool r
     for (auto* v : {&T_old_, &rho_old_, &dTdt_old_, &drhodt_old_}) v->resize(p_.n_fluid);
     if (sc_.numerics.gradient_correction) correction_.assign(p_.n_fluid * Dim * Dim, 0.0);
     if (sc_.numerics.shifting) displacement_.resize(p_.n_fluid);
+    if (sc_.numerics.density_diffusion > 0.0) density_gradient_.resize(p_.n_fluid);
     if (transports()) {
         transport_heat_.assign(p_.n_fluid, 0.0);
         laplacian_moment_.assign(p_.n_fluid, 1.0);
@@ -334,6 +335,12 @@ void Simulation<Dim>::disph_continuity_Y() {
         p_.drhodt[i] = -p_.rho[i] * p_.divv[i];
         const double y = smoothed ? y_[i] : p_.P[i];    // ③ smoothed or ④ raw pressure in the force
         p_over_y2_[i] = p_.P[i] / (y * y);
+    }
+    if (sc_.numerics.density_diffusion > 0.0) {
+        kernels::with_kernel<Dim>(sc_.numerics.kernel, [&](auto K) {
+            hydro::density_diffusion_pass<Dim, decltype(K)>(p_, neighbors_, box_, sc_.numerics.density_diffusion,
+                                                            density_gradient_, p_.drhodt);
+        });
     }
     if (smoothed && !walls_.empty()) update_wall_smoothed_pressure(walls_, box_, p_, wall_options(), sc_.numerics.kernel);
     wall_pressure_factors();

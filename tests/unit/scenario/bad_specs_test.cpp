@@ -100,6 +100,12 @@ const std::vector<BadSpec> bad_specs = {
          j["regions"][1]["temperature"] = {{"adiabatic", {{"temperature", 1.5}}}};
      }, "/regions/1/temperature"},
     {"free surface with DISPH and no pressure floor", [](json& j) { j["boundaries"]["y"]["upper"] = {{"type", "free-surface"}}; }, "/numerics/pressure_floor"},
+    {"density diffusion with SSPH, which has no continuity equation",
+     [](json& j) { j["numerics"] = {{"scheme", "ssph"}, {"density_diffusion", 0.1}}; }, "/numerics/density_diffusion"},
+    {"density diffusion with the iterative DISPH", [](json& j) {
+         j["numerics"] = {{"scheme", "disph-iterative"}, {"density_diffusion", 0.1}};
+     }, "/numerics/density_diffusion"},
+    {"out of range: density diffusion above 1", [](json& j) { j["numerics"] = {{"density_diffusion", 2}}; }, "/numerics/density_diffusion"},
     {"output times out of order", [](json& j) { j["output"] = {{"times", {0.5, 0.2}}}; }, "/output/times/1"},
     {"billions of snapshots: a long stop time with a short interval", [](json& j) {
          j["stop"] = {{"time", 1e9}, {"steps", 100}};

@@ -3,6 +3,7 @@
 
 #include "disph/core/box.hpp"
 #include "disph/core/particles.hpp"
+#include "disph/hydro/density_diffusion_kern.hpp"
 #include "disph/hydro/density_kern.hpp"
 #include "disph/hydro/force_kern.hpp"
 #include "disph/hydro/gradient_correction_kern.hpp"
@@ -142,6 +143,20 @@ void shifting_pass(const Particles<Dim>& p, const NeighborList<Dim>& nl, const B
         (*out.dT)[i] = dot(d, grad_T);
         (*out.dv)[i] = dv;
     }
+}
+
+// Density diffusion (density_diffusion_kern.hpp): adds D_i = δ h_i c_i Σ_j ψ_ij·∇_iW_ij ΔV_j to the density rate of
+// every fluid particle; grad_rho (one entry per fluid particle) receives ⟨∇ρ⟩, which the second loop reads.
+template <int Dim, class Kernel>
+void density_diffusion_pass(const Particles<Dim>& p, const NeighborList<Dim>& nl, const Box<Dim>& box, double delta,
+                            std::vector<Vec<Dim>>& grad_rho, std::vector<double>& drhodt) {
+    const DiffusionView<Dim> f{p.x.data(), p.m.data(), p.rho.data(), p.h.data(), p.material.data(), p.n_fluid};
+    const auto n = static_cast<Index>(p.n_fluid);
+#pragma omp parallel for schedule(dynamic, parallel::heavy_chunk) if (parallel::split_heavy(n))
+    for (Index i = 0; i < n; ++i) grad_rho[i] = renormalised_density_gradient<Dim, Kernel>(i, nl.of(i), f, box);
+#pragma omp parallel for schedule(dynamic, parallel::heavy_chunk) if (parallel::split_heavy(n))
+    for (Index i = 0; i < n; ++i)
+        drhodt[i] += delta * p.h[i] * p.cs[i] * density_diffusion_sum<Dim, Kernel>(i, nl.of(i), f, grad_rho.data(), box);
 }
 
 }  // namespace disph::hydro

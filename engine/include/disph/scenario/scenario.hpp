@@ -125,6 +125,7 @@ struct NumericsSpec {
     bool shifting = false;                 // particle shifting (hydro/shifting_kern.hpp)
     double shifting_factor = 1.0;          // C_δ of the shifting displacement
     double wall_clearance = 0.1;           // fluid particles stay this many wall spacings inside a wall face
+    double density_diffusion = 0.0;        // δ of the δ-SPH density diffusion, ③ and ④ (hydro/density_diffusion_kern.hpp)
     // The pressure in the force: absolute P, or P − p_ref with p_ref the lowest initial fluid pressure; automatic
     // chooses relative for ③ and SSPH with shifting in a domain the fluid fills and closes on every side
     // (docs/physics.md).

@@ -169,6 +169,7 @@ class Simulation {
     std::uint64_t wall_limited_ = 0;           // Diagnostics::wall_limited of the last step
     // With /numerics/shifting: δr_i of the coming step (its δr_i·∇ρ, δr_i·∇T, δr_i·∇v: see shift()).
     std::vector<Vec<Dim>> displacement_;
+    std::vector<Vec<Dim>> density_gradient_;  // ⟨∇ρ⟩_i, with /numerics/density_diffusion only
 };
 
 }  // namespace disph
