@@ -9,14 +9,9 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <iterator>
-
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 namespace {
 
@@ -34,39 +29,6 @@ nlohmann::json read_spec(const std::string& path) {
     } catch (const disph::JsonDepthError& e) {
         throw std::runtime_error(path + ": " + e.what());
     }
-}
-
-void write_run_json(const std::filesystem::path& out, const disph::Scenario& sc, const disph::RunResult& r,
-                    const std::optional<std::filesystem::path>& restart) {
-    nlohmann::json j;
-    j["spec"] = sc.normalised;
-    j["code_version"] = disph::code_version;
-    j["stop_reason"] = r.stop_reason;
-    j["message"] = r.message;
-    j["time"] = r.time;
-    j["steps"] = r.steps;
-    j["wall_time_s"] = r.wall_seconds;
-    j["particle_steps_per_second"] = r.particle_steps_per_second;
-    j["particles"] = {{"fluid", r.n_fluid}, {"wall", r.n_wall}};
-    j["neighbors_per_particle"] = r.neighbors_per_particle;
-    j["pressure_reference"] = r.pressure_reference > 0.0 ? nlohmann::json(r.pressure_reference) : nlohmann::json(nullptr);
-#ifdef _OPENMP
-    j["threads"] = omp_get_max_threads();
-#else
-    j["threads"] = 1;
-#endif
-    const char* wait_policy = std::getenv("OMP_WAIT_POLICY");
-    j["omp_wait_policy"] = wait_policy ? nlohmann::json(wait_policy) : nlohmann::json(nullptr);
-    j["restarted_from"] = restart ? nlohmann::json(restart->string()) : nlohmann::json(nullptr);
-    nlohmann::json snaps = nlohmann::json::array();
-    for (const auto& s : r.snapshots) snaps.push_back(s.filename().string());
-    j["snapshots"] = snaps;
-    const auto tmp = out / "run.json.tmp";
-    {
-        std::ofstream os(tmp);
-        os << j.dump(2) << '\n';
-    }
-    std::filesystem::rename(tmp, out / "run.json");
 }
 
 }  // namespace
@@ -131,7 +93,7 @@ int main(int argc, char** argv) {
     if (!quiet) opt.on_progress = [](const disph::Progress& p) { std::cerr << disph::format_progress(p) << '\n'; };
     try {
         const disph::RunResult r = disph::run_scenario(sc, opt);
-        write_run_json(opt.out_dir, sc, r, opt.restart);
+        disph::write_run_json(opt.out_dir, sc, r, opt.restart);
         if (!r.ok()) {
             std::cerr << "disph-run: run stopped (" << r.stop_reason << "): " << r.message << '\n';
             return exit_run_failed;

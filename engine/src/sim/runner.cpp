@@ -1,6 +1,7 @@
 // The run loop of disph-run: steps, output times, snapshots, diagnostics, run.json.
 #include "disph/sim/runner.hpp"
 
+#include "disph/io/atomic_file.hpp"
 #include "disph/io/snapshot.hpp"
 #include "disph/parallel/thread_count.hpp"
 #include "disph/scenario/builder.hpp"
@@ -11,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iomanip>
 #include <optional>
@@ -252,6 +254,33 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
 #endif
     if (sc.dimension == 2) return Run<2>(sc, opt).execute();
     return Run<3>(sc, opt).execute();
+}
+
+void write_run_json(const fs::path& out_dir, const Scenario& sc, const RunResult& r, const std::optional<fs::path>& restart) {
+    nlohmann::json j;
+    j["spec"] = sc.normalised;
+    j["code_version"] = code_version;
+    j["stop_reason"] = r.stop_reason;
+    j["message"] = r.message;
+    j["time"] = r.time;
+    j["steps"] = r.steps;
+    j["wall_time_s"] = r.wall_seconds;
+    j["particle_steps_per_second"] = r.particle_steps_per_second;
+    j["particles"] = {{"fluid", r.n_fluid}, {"wall", r.n_wall}};
+    j["neighbors_per_particle"] = r.neighbors_per_particle;
+    j["pressure_reference"] = r.pressure_reference > 0.0 ? nlohmann::json(r.pressure_reference) : nlohmann::json(nullptr);
+#ifdef _OPENMP
+    j["threads"] = omp_get_max_threads();
+#else
+    j["threads"] = 1;
+#endif
+    const char* wait_policy = std::getenv("OMP_WAIT_POLICY");
+    j["omp_wait_policy"] = wait_policy ? nlohmann::json(wait_policy) : nlohmann::json(nullptr);
+    j["restarted_from"] = restart ? nlohmann::json(restart->string()) : nlohmann::json(nullptr);
+    nlohmann::json snaps = nlohmann::json::array();
+    for (const auto& s : r.snapshots) snaps.push_back(s.filename().string());
+    j["snapshots"] = snaps;
+    io::write_text_atomically(out_dir / "run.json", j.dump(2) + "\n");
 }
 
 }  // namespace disph

@@ -51,6 +51,11 @@ struct RunResult {
 
 RunResult run_scenario(const Scenario& sc, const RunOptions& opt);
 
+// Writes OUT/run.json (atomically): the normalised spec, code version, the result, the OpenMP threads of the
+// calling thread and OMP_WAIT_POLICY; `restarted_from` is `restart` as given. disph-run and disphd both write it.
+void write_run_json(const std::filesystem::path& out_dir, const Scenario& sc, const RunResult& r,
+                    const std::optional<std::filesystem::path>& restart);
+
 // The times a run lands on exactly: the listed outputs, every output interval, and /stop/time; sorted, unique.
 std::vector<double> output_times(const Scenario& sc);
 
