@@ -11,6 +11,7 @@
 #include "disph/version.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cstdlib>
 #include <fstream>
 #include <string_view>
@@ -41,6 +42,34 @@ std::optional<std::string> read_file(const fs::path& f) {
     std::ostringstream os;
     os << in.rdbuf();
     return os.str();
+}
+
+// What of a file still being written is served: up to its last newline.
+std::string complete_lines(const std::string& text) {
+    const std::size_t last = text.rfind('\n');
+    return last == std::string::npos ? std::string() : text.substr(0, last + 1);
+}
+
+// A strong ETag: the sha256 in quotes (appended piece by piece: GCC 12 warns, -Wrestrict, a false positive, on
+// "\"" + sha + "\"" here).
+std::string strong_etag(const std::string& sha256) {
+    std::string etag = "\"";
+    etag += sha256;
+    etag += '"';
+    return etag;
+}
+
+// The job's files besides its snapshots, listed under "files" and downloaded like the .xmf sidecars.
+struct RecordFile {
+    std::string_view name, content_type;
+};
+constexpr std::array<RecordFile, 2> record_files = {RecordFile{"run.json", "application/json"},
+                                                    RecordFile{"diagnostics.csv", "text/csv; charset=utf-8"}};
+
+const RecordFile* record_file(const std::string& name) {
+    for (const auto& f : record_files)
+        if (f.name == name) return &f;
+    return nullptr;
 }
 
 // The job of the path, or a 404 response; another token's job is not found either (unless admin).
@@ -280,15 +309,24 @@ Response list_snapshots(Context& ctx, const Request& req, const Params& p) {
         list.push_back({{"name", s.name}, {"size", s.size}, {"sha256", s.sha256}, {"time", s.time}, {"step", s.step},
                         {"href", base + s.name}, {"xmf", base + stem + ".xmf"}});
     }
-    return json_response(200, {{"snapshots", list}, {"series", base + "snapshots.xmf"}});
+    nlohmann::json files = nlohmann::json::array();
+    const fs::path dir = job_dir(ctx.config, p.at(0));
+    for (const auto& f : record_files) {
+        const std::string name(f.name);
+        std::error_code ec;
+        if (fs::is_regular_file(dir / name, ec)) files.push_back({{"name", name}, {"href", base + name}});
+    }
+    return json_response(200, {{"snapshots", list}, {"series", base + "snapshots.xmf"}, {"files", files}});
 }
 
 Response get_snapshot_file(Context& ctx, const Request& req, const Params& p) {
     auto j = find_job(ctx, req, p.at(0));
     if (auto* r = std::get_if<Response>(&j)) return *r;
     const std::string& name = p.at(1);
-    if (!is_snapshot_file_name(name))
-        return not_found("no file '" + name + "' (snapshot_NNNN.hdf5, snapshot_NNNN.xmf or snapshots.xmf)");
+    const RecordFile* record = record_file(name);
+    if (!record && !is_snapshot_file_name(name))
+        return not_found("no file '" + name +
+                         "' (snapshot_NNNN.hdf5, snapshot_NNNN.xmf, snapshots.xmf, run.json or diagnostics.csv)");
     const fs::path dir = job_dir(ctx.config, p.at(0));
     const bool hdf5 = name.size() > 5 && name.compare(name.size() - 5, 5, ".hdf5") == 0;
     if (hdf5) {
@@ -296,20 +334,25 @@ Response get_snapshot_file(Context& ctx, const Request& req, const Params& p) {
         std::error_code ec;
         const fs::path file = dir / name;
         if (!s || fs::file_size(file, ec) != s->size || ec) return not_found("no snapshot '" + name + "' recorded for this job");
-        Response r = ranged(req, s->size, "\"" + s->sha256 + "\"", "application/x-hdf5",
+        Response r = ranged(req, s->size, strong_etag(s->sha256), "application/x-hdf5",
                             [&](Response& out, std::uint64_t offset, std::uint64_t length) {
                                 out.file = FileSlice{file, offset, length};
                             });
         r.set("Content-Disposition", "attachment; filename=\"" + name + "\"");
         return r;
     }
-    // XDMF sidecars are small text files: read whole (the engine renames them into place).
-    const std::string stem = name.substr(0, name.size() - 4);
-    if (name != "snapshots.xmf" && !ctx.store.snapshot(p.at(0), stem + ".hdf5")) return not_found("no snapshot '" + stem + ".hdf5'");
+    // The XDMF sidecars and run.json are small text files renamed into place: read whole; diagnostics.csv grows a
+    // line at a time and is served up to its last complete line.
+    if (!record) {
+        const std::string stem = name.substr(0, name.size() - 4);
+        if (name != "snapshots.xmf" && !ctx.store.snapshot(p.at(0), stem + ".hdf5"))
+            return not_found("no snapshot '" + stem + ".hdf5'");
+    }
     auto text = read_file(dir / name);
     if (!text) return not_found("no file '" + name + "' for this job yet");
-    const std::string body = std::move(*text);
-    return ranged(req, body.size(), "\"" + sha256_hex(body) + "\"", "application/xml",
+    const std::string body = record ? complete_lines(*text) : std::move(*text);
+    return ranged(req, body.size(), strong_etag(sha256_hex(body)),
+                  record ? std::string(record->content_type) : std::string("application/xml"),
                   [&](Response& out, std::uint64_t offset, std::uint64_t length) { out.body = body.substr(offset, length); });
 }
 
@@ -357,8 +400,7 @@ Response get_diagnostics(Context& ctx, const Request& req, const Params& p) {
     if (accepts_csv(req)) {
         Response r;
         r.set("Content-Type", "text/csv; charset=utf-8");
-        const std::size_t last = csv.rfind('\n');
-        r.body = last == std::string::npos ? std::string() : csv.substr(0, last + 1);
+        r.body = complete_lines(csv);
         return r;
     }
     return json_response(200, diagnostics_json(csv));

@@ -315,6 +315,9 @@ void JobRunner::run_claimed(Store& store, const ClaimedJob& job) {
         res.stop_reason = "output-quota";
         res.message = *breach;
     }
+    // The job directory's run.json, as disph-run writes it; the restart is named inside the directory, not by the
+    // server's path.
+    write_run_json(dir, sc, res, opt.restart ? std::optional<fs::path>(opt.restart->filename()) : std::nullopt);
     if (res.ok()) {
         log.line("successful (" + res.stop_reason + ") at " + where);
         store.finish(job.id, "successful", res.stop_reason, "finished at " + where);

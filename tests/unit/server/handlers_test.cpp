@@ -132,6 +132,43 @@ TEST_CASE("A job runs in the runner; snapshots download with ETag, Range and 416
     REQUIRE(f.call("DELETE", "/v1/jobs/" + id).status == 409);
 }
 
+TEST_CASE("A job's run.json and diagnostics.csv are listed and download like the .xmf, with ETag and Range",
+          "[server][handlers][runner]") {
+    test::Fixture f("records");
+    const std::string id = body_of(f.post_json("/v1/jobs", test::tiny_spec(3)))["id"];
+    const std::string base = "/v1/jobs/" + id + "/snapshots/";
+    REQUIRE(body_of(f.call("GET", base.substr(0, base.size() - 1)))["files"].empty());  // nothing run yet
+    JobRunner runner(f.config, f.dir / "disphd.db");
+    runner.run_job(f.store, *f.store.claim());
+    const auto files = body_of(f.call("GET", base.substr(0, base.size() - 1)))["files"];
+    REQUIRE(files == nlohmann::json::parse(R"([{"name": "run.json", "href": ")" + base + R"(run.json"},
+                                                {"name": "diagnostics.csv", "href": ")" + base + R"(diagnostics.csv"}])"));
+    const auto dir = job_dir(f.config, id);
+
+    Response r = f.call("GET", base + "run.json");
+    REQUIRE(r.status == 200);
+    REQUIRE(*r.get("Content-Type") == "application/json");
+    REQUIRE(*r.get("ETag") == "\"" + sha256_file_hex(dir / "run.json") + "\"");
+    const auto run = nlohmann::json::parse(r.body);
+    CHECK(run["stop_reason"] == "steps");
+    CHECK(run["steps"] == 3);
+    CHECK(run["snapshots"] == nlohmann::json({"snapshot_0000.hdf5", "snapshot_0001.hdf5"}));
+    CHECK(run["restarted_from"].is_null());
+    CHECK(run["spec"]["stop"]["steps"] == 3);
+
+    r = f.call("GET", base + "diagnostics.csv", "", {{"range", "bytes=0-3"}});
+    REQUIRE(r.status == 206);
+    REQUIRE(*r.get("Content-Type") == "text/csv; charset=utf-8");
+    REQUIRE(r.body == "time");
+    // A row still being written is not served, so the ETag of what is served stays that of complete lines.
+    const std::string complete = f.call("GET", base + "diagnostics.csv").body;
+    REQUIRE(complete == f.call("GET", "/v1/jobs/" + id + "/diagnostics?format=csv").body);
+    { std::ofstream(dir / "diagnostics.csv", std::ios::app) << "0.5,4"; }
+    r = f.call("HEAD", base + "diagnostics.csv");
+    REQUIRE(*r.get("ETag") == "\"" + sha256_hex(complete) + "\"");
+    REQUIRE(f.call("GET", base + "job.log").status == 404);  // the log has its own route
+}
+
 TEST_CASE("Bearer tokens: 401 with WWW-Authenticate, 403 for a missing scope, admin implies all", "[server][auth]") {
     const std::string reader = "reader-token", admin = "admin-token";
     test::Fixture f("auth", Authenticator({{"r", sha256_hex(reader), {"read"}}, {"a", sha256_hex(admin), {"admin"}}}));
