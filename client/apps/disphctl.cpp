@@ -89,7 +89,7 @@ int main(int argc, char** argv) {
     cancel_cmd->add_option("ID", id, "job id")->required();
 
     FetchArgs fetch;
-    auto* fetch_cmd = app.add_subcommand("fetch", "download a job's snapshots, their .xmf and snapshots.xmf (resumable)");
+    auto* fetch_cmd = app.add_subcommand("fetch", "download a job's snapshots, their .xmf, snapshots.xmf, run.json and diagnostics.csv (resumable)");
     fetch_cmd->add_option("ID", fetch.id, "job id")->required();
     fetch_cmd->add_option("--dir", fetch.dir, "target directory (default ./ID)");
     fetch_cmd->add_option("--file", fetch.file, "only this file, e.g. snapshot_0003.hdf5");

@@ -1,4 +1,5 @@
-// fetch: every snapshot, its .xmf and snapshots.xmf into a directory; resumable, verified by sha256.
+// fetch: every snapshot, its .xmf, snapshots.xmf, run.json and diagnostics.csv into a directory; resumable, verified
+// by sha256.
 #include <fstream>
 #include <iterator>
 #include <ostream>
@@ -66,6 +67,8 @@ std::vector<RemoteFile> remote_files(const json& listing) {
         const std::string href = listing["series"].get<std::string>();
         files.push_back({last_segment(href), href, std::nullopt, ""});
     }
+    for (const auto& other : listing.value("files", json::array()))  // run.json, diagnostics.csv
+        files.push_back({other.value("name", ""), other.value("href", ""), std::nullopt, ""});
     return files;
 }
 

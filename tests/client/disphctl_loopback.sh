@@ -113,11 +113,14 @@ for s in listing["snapshots"]:
     assert len(data) == s["size"] and hashlib.sha256(data).hexdigest() == s["sha256"], s["name"]
     assert os.path.exists(os.path.join(sys.argv[2], s["xmf"].rsplit("/", 1)[1])), s["xmf"]
 assert os.path.exists(os.path.join(sys.argv[2], "snapshots.xmf"))
+assert sorted(f["name"] for f in listing["files"]) == ["diagnostics.csv", "run.json"], listing["files"]
+assert json.load(open(os.path.join(sys.argv[2], "run.json")))["stop_reason"] == "steps"
+assert open(os.path.join(sys.argv[2], "diagnostics.csv")).readline().startswith("time,step,")
 assert not [f for f in os.listdir(sys.argv[2]) if f.endswith(".part") or f.endswith(".etag")]
 print(len(names), "snapshots")
 PY
 }
-verify >/dev/null && pass "every snapshot, .xmf and snapshots.xmf fetched, sizes and sha256 match" || fail "fetched files differ"
+verify >/dev/null && pass "every snapshot, .xmf, snapshots.xmf, run.json and diagnostics.csv fetched, sizes and sha256 match" || fail "fetched files differ"
 first_snap=$($py -c 'import json,sys; print(json.load(open(sys.argv[1]))["snapshots"][0]["name"])' "$work/listing.json")
 size=$(stat -c %s "$out/$first_snap")
 truncate -s $((size / 2)) "$out/$first_snap"
