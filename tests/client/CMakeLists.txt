@@ -18,4 +18,14 @@ if(TARGET disphd)
                      ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/loopback-${group} ${group})
     set_tests_properties(client.loopback.${group} PROPERTIES LABELS "client" TIMEOUT 300 ENVIRONMENT "OMP_NUM_THREADS=1")
   endforeach()
+
+  # The Python client (client/python) against a real disphd, with Debian's interpreter (python_client.py: offline
+  # needs no server; install pip-installs the package into a directory).
+  foreach(group offline jobs fetch errors queue auth install)
+    add_test(NAME client.python.${group}
+             COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python_client.py $<TARGET_FILE:disphd> ${PROJECT_SOURCE_DIR}
+                     ${CMAKE_CURRENT_BINARY_DIR}/python ${group})
+    set_tests_properties(client.python.${group} PROPERTIES LABELS "client;client-python" TIMEOUT 300
+                         ENVIRONMENT "OMP_NUM_THREADS=1")
+  endforeach()
 endif()
