@@ -28,4 +28,9 @@ if(TARGET disphd)
     set_tests_properties(client.python.${group} PROPERTIES LABELS "client;client-python" TIMEOUT 300
                          ENVIRONMENT "OMP_NUM_THREADS=1")
   endforeach()
+  # examples/rti-growth.ipynb executed headless with jupyter nbconvert against a live disphd (about a minute).
+  add_test(NAME client.notebook
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python_client.py $<TARGET_FILE:disphd> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/python notebook)
+  set_tests_properties(client.notebook PROPERTIES LABELS "notebook" TIMEOUT 600 ENVIRONMENT "OMP_NUM_THREADS=1")
 endif()

@@ -1,7 +1,8 @@
 """The Python client (client/python, package disph) against a real disphd on a loopback port.
 
 usage: python_client.py DISPHD SOURCE_DIR WORK_DIR GROUP
-GROUP: offline (sets, problems, progress bars; no server) | jobs | fetch | errors | queue | auth | install
+GROUP: offline (sets, problems, progress bars; no server) | jobs | fetch | errors | queue | auth | install |
+       notebook (examples/rti-growth.ipynb executed by jupyter nbconvert against the server)
 """
 import contextlib
 import hashlib
@@ -334,5 +335,33 @@ def install():
           f"the installed package imports from the target, version {version}")
 
 
+# ---------------------------------------------------------------------------------------------------
+def notebook():
+    work = fresh("notebook")
+    os.makedirs(work)
+    srv = Server(os.path.join(work, "data"))
+    jupyter = shutil.which("jupyter")
+    check(jupyter is not None, "jupyter is installed (Debian: jupyter-nbconvert, python3-ipykernel)")
+    env = {**os.environ, "DISPH_URL": f"http://127.0.0.1:{srv.port}", "DISPH_SOURCE_DIR": SOURCE,
+           "DISPH_RUN_DIR": os.path.join(work, "runs")}
+    t0 = time.monotonic()
+    done = subprocess.run([jupyter, "nbconvert", "--to", "notebook", "--execute", "--ExecutePreprocessor.timeout=600",
+                           "--output-dir", work, os.path.join(SOURCE, "examples", "rti-growth.ipynb")],
+                          env=env, capture_output=True, text=True)
+    check(done.returncode == 0, f"the notebook runs to its end in {time.monotonic() - t0:.0f} s "
+          f"(exit {done.returncode}){done.stderr[-3000:] if done.returncode else ''}")
+    with open(os.path.join(work, "rti-growth.ipynb")) as f:
+        cells = [c for c in json.load(f)["cells"] if c["cell_type"] == "code"]
+    outputs = [o for c in cells for o in c["outputs"]]
+    check(sum("image/png" in o.get("data", {}) for o in outputs) == 2, "two figures: the growth and the last snapshot")
+    text = "".join("".join(o.get("text", "")) for o in outputs)
+    check("× exact" in text and "up to date" not in text and "downloaded, sha256 ok" in text,
+          "the fitted rate against the exact one; the files downloaded and verified")
+    jobs = srv.json("GET", "/v1/jobs")[2]["jobs"]
+    check(len(jobs) == 1 and jobs[0]["state"] == "successful" and jobs[0]["name"] == "rti-growth",
+          "the notebook's one job ran on the server")
+    check(srv.stop() == 0, "SIGTERM -> exit 0")
+
+
 run({"offline": offline, "jobs": jobs, "fetch": fetch, "errors": errors, "queue": queue, "auth": auth,
-     "install": install})
+     "install": install, "notebook": notebook})
