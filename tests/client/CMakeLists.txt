@@ -28,7 +28,7 @@ if(TARGET disphd)
     set_tests_properties(client.python.${group} PROPERTIES LABELS "client;client-python" TIMEOUT 300
                          ENVIRONMENT "OMP_NUM_THREADS=1")
   endforeach()
-  # examples/rti-growth.ipynb executed headless with jupyter nbconvert against a live disphd (about a minute).
+  # examples/rti-growth.ipynb executed headless with jupyter nbconvert against a live disphd (about 30 s).
   add_test(NAME client.notebook
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python_client.py $<TARGET_FILE:disphd> ${PROJECT_SOURCE_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/python notebook)

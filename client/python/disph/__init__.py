@@ -4,8 +4,8 @@
     client = disph.Client("http://127.0.0.1:8080")
     job = client.submit("schemas/examples/rti-iron-silicate-2d.json", sets={"/stop/time": 100})
     job.wait()                       # a progress bar until the job ends
-    files = job.fetch("runs/rti")    # resumable, sha256-verified
-    snap = disph.open_snapshot("runs/rti/snapshot_0005.hdf5")   # numpy arrays (needs h5py)
+    files = job.fetch(f"runs/{job.id}")    # resumable, sha256-verified
+    snap = disph.open_snapshot(f"runs/{job.id}/snapshot_0005.hdf5")   # numpy arrays (needs h5py)
 
 Standard library only; tqdm draws the progress bar when it is installed, h5py reads snapshots.
 """
