@@ -5,6 +5,7 @@ GROUP: offline (sets, problems, progress bars; no server) | jobs | fetch | error
        notebook (examples/rti-growth.ipynb executed by jupyter nbconvert against the server)
 """
 import contextlib
+import email.utils
 import hashlib
 import io
 import json
@@ -20,6 +21,7 @@ sys.path.insert(0, os.path.join(sys.argv[2], "client", "python"))
 from harness import DISPHD, SOURCE, WORK, Server, check, fresh, run, tiny_spec, write_config  # noqa: E402
 
 import disph  # noqa: E402
+from disph._http import retry_after_seconds  # noqa: E402
 from disph.progress import TextBar  # noqa: E402
 
 
@@ -81,6 +83,11 @@ def offline():
           f"its message lists each pointer once, as disphctl prints it: {err}")
     check(type(disph.errors.api_error(403, {"title": "Forbidden"})) is disph.AuthenticationError
           and type(disph.errors.api_error(418, {})) is disph.ApiError, "403 -> AuthenticationError, others ApiError")
+
+    soon = email.utils.formatdate(time.time() + 10, usegmt=True)
+    waits = [retry_after_seconds(v) for v in ("3", soon, "soon", None)]
+    check(waits[0] == 3 and 8 < waits[1] <= 10 and waits[2:] == [None, None],
+          f"Retry-After in seconds or as an HTTP date: {waits}")
 
     job = {"id": "0123456789abcdef", "state": "running",
            "progress": {"time": 0.5, "t_end": 2.0, "fraction": 0.25, "step": 120, "dt": 0.004, "limiter": "cfl",

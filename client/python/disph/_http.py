@@ -21,7 +21,7 @@ RETRYABLE_STATUS = (429, 503)
 TRANSPORT_ERRORS = (urllib.error.URLError, http.client.HTTPException, ConnectionError, TimeoutError)
 
 
-def retry_after_seconds(value, now=None):
+def retry_after_seconds(value):
     """Seconds to wait from a Retry-After header (delta-seconds or an HTTP date), None if unreadable."""
     if value is None:
         return None
@@ -32,7 +32,7 @@ def retry_after_seconds(value, now=None):
         when = email.utils.parsedate_to_datetime(value)
     except (TypeError, ValueError):
         return None
-    return max(0.0, when.timestamp() - (time.time() if now is None else now))
+    return max(0.0, when.timestamp() - time.time())
 
 
 class Response:
@@ -53,7 +53,7 @@ class Response:
 
 
 class Transport:
-    def __init__(self, url, token=None, timeout=60.0, retries=6, max_retry_wait=30.0, sleep=time.sleep):
+    def __init__(self, url, token=None, timeout=60.0, retries=6, max_retry_wait=30.0):
         parts = urllib.parse.urlsplit(url)
         if parts.scheme not in ("http", "https") or not parts.netloc:
             raise ValueError(f"server URL {url!r}: must be http://HOST[:PORT][/PATH] (or https://)")
@@ -64,7 +64,6 @@ class Transport:
         self.timeout = timeout
         self.retries = max(1, retries)
         self.max_retry_wait = max_retry_wait
-        self.sleep = sleep
         # No redirects: every answer of the API is meant for the client as it is (and a 3xx keeps no token).
         self._opener = urllib.request.build_opener(_NoRedirect)
 
@@ -103,7 +102,7 @@ class Transport:
                     return response
                 after = retry_after_seconds(response.headers.get("Retry-After"))
                 wait = delay if after is None else after
-            self.sleep(min(wait, self.max_retry_wait))
+            time.sleep(min(wait, self.max_retry_wait))
             delay *= 2
 
     def call(self, method, path, body=None, headers=None, ok=(200,)):
