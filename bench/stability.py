@@ -513,10 +513,16 @@ SECTION_NOTES = {
         "* The liquid under an empty space in the closed box (the slosh) was unstable at its surface with either "
         "numerics, and the defaults stopped with `eos-range` (ρ < 0) at step 6685: the surface particles were "
         "stretched below the pressure floor. With the density held at the floor's (docs/physics.md, \"Free surface "
-        "and p ≤ 0\") both numerics finish (max Mach 0.02 and 0.026). With the walls on the fluid's lattice the defaults' mean "
-        "pressure falls from 2473 to 1527 Pa over the 20 000 steps (it held 2457 Pa with the cubic walls; not yet "
-        "explained: the liquid is not a closed container, so neither the volume rule nor the relative force acts); "
-        "the old numerics go from 2463 to 2746 Pa.",
+        "and p ≤ 0\") both numerics finish (max Mach 0.02 and 0.026). The last mean pressure (2473 Pa at the "
+        "start, 1527 Pa at step 20 000 with the defaults, 2746 Pa with the old numerics) is not a loss but one sample "
+        "of a growing oscillation: the column's quarter-wave sound mode (10 Hz = c0/4H) swings the mean pressure by "
+        "±190 Pa in the first half second and by ±1100 Pa after 3 s with the defaults, while its 0.5 s averages stay "
+        "at 2520–2660 Pa; without shifting the swing stays at ±200–370 Pa. The same column with no start velocity "
+        "gains kinetic energy from nothing (0.0014 J/m at step 100, 0.42 at step 2000, 0.91 at 3.6 s; 0.07 without "
+        "shifting): shifting feeds the column's sound modes (most of it near the free surface: with the full shift only "
+        "where λ > 0.99 the energy at 3.6 s is a third), and the continuity equation does not damp them. The δ-SPH density diffusion (docs/physics.md, \"Density diffusion\", off by default) "
+        "removes it: 8.5e-4 J/m at step 2000 at rest, a swing of ±30–40 Pa in the slosh "
+        "(tests/verification/free_surface_at_rest.cpp).",
         "* The guard: with the defaults it stops at most one particle in a step (the cavity in 107 of 20 000 steps, "
         "no other scene); with the old numerics (clearance 0) it stops up to 42 at once in the cavity, in 19 097 of "
         "its 20 000 steps.",

@@ -5,7 +5,7 @@ engine/data/cost-model.json (compiled into the engine) and docs/cost-model-calib
 Cost per fluid particle-step (CPU seconds, one thread), with n = neighbour-list pairs per fluid particle,
 one set of coefficients per dimension D:
     c = c_s / N_fluid + c_p + n (c_n + c_T [viscosity or conduction] + c_eta [viscosity] + c_k [conduction]
-                 + c_AV [AV] + c_h [adaptive h] + c_1 [disph-iterative] + c_C [gradient correction]
+                 + c_AV [AV] + c_h [adaptive h] + c_1 [disph-iterative] + c_C [gradient correction] + c_D [density diffusion]
                  + c_sigma [full viscous stress] + c_w N_wall / N_fluid + c_r f_rebuild)
 measured per scene as (CPU(S steps) - CPU(1 step)) / (N_fluid (S - 1)), so set-up and snapshots cancel.
 f_rebuild, the neighbour-list builds per step, is 0 in the scenes at rest and 1 in uniformly translating
@@ -30,15 +30,17 @@ import time
 from measure import DEFAULT_EXE, ROOT, best_of, estimate, least_squares, measure, median
 
 UP2, UP3 = "uniform-pressure-2d.json", "uniform-pressure-3d.json"
-# The passes the spec-dependent defaults add (gradient correction, shifting) are off unless a scene adds them.
+# The passes the spec-dependent defaults add (gradient correction, shifting, density diffusion) are off unless a
+# scene adds them.
 BASE = ["/physics/isothermal=false", "/output/interval=0", "/stop/time=1e9", "/numerics/gradient_correction=false",
-        "/numerics/shifting=false"]
+        "/numerics/shifting=false", "/numerics/density_diffusion=0"]
 VISC = ["/physics/viscosity=true", "/materials/0/viscosity=1e3"]
 COND = ["/physics/conduction=true", "/materials/0/conductivity=1e3"]
 DRAFT = ["/numerics/resolution_factor=2"]
 ADAPTIVE = ["/numerics/smoothing_length=adaptive"]
 CORRECTED = ["/numerics/gradient_correction=true"]
 SHIFTED = ["/numerics/shifting=true"]
+DIFFUSED = ["/numerics/density_diffusion=0.1"]
 FULL_STRESS = VISC + ["/physics/viscous_stress=full"]
 FINE = ["/numerics/resolution_factor=0.5"]
 CALIBRATION = [
@@ -77,6 +79,9 @@ CALIBRATION = [
     ("2-D shifting", UP2, SHIFTED),
     ("2-D gradient correction + shifting", UP2, CORRECTED + SHIFTED),
     ("3-D coarse, shifting", UP3, DRAFT + SHIFTED),
+    ("2-D density diffusion", UP2, DIFFUSED),
+    ("2-D shifting + density diffusion", UP2, SHIFTED + DIFFUSED),
+    ("3-D coarse, density diffusion", UP3, DRAFT + DIFFUSED),
     ("2-D fine, gradient correction", UP2, FINE + CORRECTED),
     ("2-D viscosity, full stress", UP2, FULL_STRESS),
     ("2-D fine, viscosity, full stress", UP2, FINE + FULL_STRESS),
@@ -111,6 +116,7 @@ COST_TERMS = [
     ("per_neighbor_iterative", lambda f: f["neighbors"] * f["iterative"]),
     ("per_neighbor_gradient_correction", lambda f: f["neighbors"] * f["gradient_correction"]),
     ("per_neighbor_shifting", lambda f: f["neighbors"] * f["shifting"]),
+    ("per_neighbor_density_diffusion", lambda f: f["neighbors"] * f["density_diffusion"]),
     ("per_neighbor_full_stress", lambda f: f["neighbors"] * f["full_stress"]),
     ("per_neighbor_wall", lambda f: f["neighbors"] * f["wall_ratio"]),
     ("per_neighbor_rebuild", lambda f: f["neighbors"] * f["rebuild_fraction"]),

@@ -1,6 +1,7 @@
 // The iron–silicate Rayleigh–Taylor example scenes (docs/method.md §5, docs/rti.md) run for a short time: the
-// hydrostatic start stays quiet, no particle crosses the bottom wall, the seeded mode grows, and the energy
-// the integrator delivers balances the potential energy released.
+// hydrostatic start stays quiet, no particle crosses the bottom wall, the seeded mode grows, and (with the
+// regularisation off, whose velocity and density corrections conserve no energy) the energy the integrator
+// delivers balances the potential energy released.
 #include "support/scenario_runs.hpp"
 
 #include <catch2/catch.hpp>
@@ -47,8 +48,10 @@ struct RtiRecord {
 };
 
 template <int Dim>
-RtiRecord run_scene(const std::string& example, double stop_time, const std::vector<Wavevector<Dim>>& modes) {
-    const Scenario sc = test::scenario_from(test::load_example(example), {"/stop/time=" + std::to_string(stop_time)});
+RtiRecord run_scene(const std::string& example, double stop_time, const std::vector<Wavevector<Dim>>& modes,
+                    std::vector<std::string> sets = {}) {
+    sets.push_back("/stop/time=" + std::to_string(stop_time));
+    const Scenario sc = test::scenario_from(test::load_example(example), sets);
     Simulation<Dim> sim(sc, build_fluid<Dim>(sc, make_materials(sc)));
     const int light = 1;  // the silicate, materials[1] of both scenes, is the lower layer
     REQUIRE(sc.materials[light].name == "silicate");
@@ -107,13 +110,21 @@ constexpr double quiet_mach = 0.01;
 // the first ~17 s (the start from the RK4 column; the same with the CFL number halved, smaller with a free-slip
 // wall): measured 1.3 % of the potential energy released by 40 s in 2-D, 0.76 % by 10 s in 3-D (docs/rti.md,
 // Finding 4). An inconsistent heating term fails the bound: viscous heating with the momentum coefficient 4η
-// instead of 2η gives 18 % and 10 %.
+// instead of 2η gives 18 % and 10 %. Particle shifting and the density diffusion of the default numerics
+// change velocities and densities without the matching work, so the budget is checked with both off: with the
+// defaults the 3-D scene drifts by 5.0 % by 10 s (shifting 4.2 points of it, the diffusion 0.04).
 constexpr double budget_tolerance = 0.05;
+const std::vector<std::string> conservative_numerics = {"/numerics/shifting=false", "/numerics/density_diffusion=0"};
 
-void check(const RtiRecord& r, double sigma_exact, double t) {
+// The default numerics: quiet, above the wall, growing.
+void check_flow(const RtiRecord& r, double sigma_exact, double t) {
     CHECK(r.max_mach < quiet_mach);
     CHECK(r.min_height > 0.0);
     CHECK(r.amplitude - r.amplitude0 > 0.25 * linear_growth(r.amplitude0, sigma_exact, t));
+}
+
+// conservative_numerics: the budget.
+void check_budget(const RtiRecord& r) {
     CHECK(r.released > 0.0);
     CHECK(r.budget_drift < budget_tolerance * r.released);
 }
@@ -124,12 +135,14 @@ TEST_CASE("Iron-silicate RT scene, 2-D, 40 s: quiet start, no wall penetration, 
           "[verification][rti]") {
     // σ_exact = 0.00270 /s for the 2-D scene (docs/rti.md, bench/rt_linear.py).
     const double k = 2.0 * std::numbers::pi / 200e3;
-    check(run_scene<2>("rti-iron-silicate-2d.json", 40.0, {{k}}), 0.00270, 40.0);
+    check_flow(run_scene<2>("rti-iron-silicate-2d.json", 40.0, {{k}}), 0.00270, 40.0);
+    check_budget(run_scene<2>("rti-iron-silicate-2d.json", 40.0, {{k}}, conservative_numerics));
 }
 
 TEST_CASE("Iron-silicate RT scene, 3-D, 10 s: quiet start, no wall penetration, seeded mode grows, energy budget closes",
           "[verification][rti]") {
     // The seed cos(kx)cos(ky) = ½[cos(k·x) + cos(k'·x)], k = (k, k), k' = (k, −k); σ_exact = 0.00199 /s (docs/rti.md).
     const double k = 2.0 * std::numbers::pi / 200e3;
-    check(run_scene<3>("rti-iron-silicate-3d.json", 10.0, {{k, k}, {k, -k}}), 0.00199, 10.0);
+    check_flow(run_scene<3>("rti-iron-silicate-3d.json", 10.0, {{k, k}, {k, -k}}), 0.00199, 10.0);
+    check_budget(run_scene<3>("rti-iron-silicate-3d.json", 10.0, {{k, k}, {k, -k}}, conservative_numerics));
 }

@@ -35,7 +35,8 @@ Scenario shear_box(double cfl) {
                               {"velocity", {"0.05*sin(2*pi*y)", "0"}}}}},
                            {"boundaries", {{"x", "periodic"}, {"y", "periodic"}}},
                            {"physics", {{"artificial_viscosity", {{"enabled", false}}}, {"viscosity", true}}},
-                           {"numerics", {{"scheme", "disph-raw"}, {"cfl", cfl}, {"shifting", false}}},
+                           // Shifting and the density diffusion conserve no energy (docs/physics.md): off, so that the budget is exact.
+                           {"numerics", {{"scheme", "disph-raw"}, {"cfl", cfl}, {"shifting", false}, {"density_diffusion", 0}}},
                            {"stop", {{"time", 0.5}}}};
     return parse_scenario(spec);
 }

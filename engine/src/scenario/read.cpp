@@ -208,14 +208,18 @@ const json& section(const json& spec, const char* key) {
 }
 
 // Numerics defaults that depend on the rest of the spec (docs/physics.md, "Default numerics"): the gradient
-// correction wherever it is valid (③ with fixed h), particle shifting unless a material is a gas.
+// correction wherever it is valid (③ with fixed h); for liquids (no material a gas) particle shifting, and the
+// density diffusion wherever there is a continuity equation (③, ④).
 void read_adaptive_defaults(const json& j, Scenario& s) {
     NumericsSpec& n = s.numerics;
     if (!j.contains("gradient_correction"))
         n.gradient_correction = n.scheme == Scheme::disph_smoothed && n.smoothing_length == NumericsSpec::SmoothingLength::fixed;
-    if (!j.contains("shifting"))
-        n.shifting = std::none_of(s.materials.begin(), s.materials.end(),
-                                  [](const MaterialSpec& m) { return m.eos.value("type", "") == "ideal-gas"; });
+    const bool liquid = std::none_of(s.materials.begin(), s.materials.end(),
+                                     [](const MaterialSpec& m) { return m.eos.value("type", "") == "ideal-gas"; });
+    if (!j.contains("shifting")) n.shifting = liquid;
+    if (!j.contains("density_diffusion"))
+        n.density_diffusion =
+            liquid && (n.scheme == Scheme::disph_smoothed || n.scheme == Scheme::disph_raw) ? density_diffusion_default : 0.0;
 }
 
 }  // namespace

@@ -44,6 +44,7 @@ CostFeatures spec_features(const Scenario& sc) {
     f.iterative = sc.numerics.scheme == Scheme::disph_iterative;
     f.gradient_correction = sc.numerics.gradient_correction;
     f.shifting = sc.numerics.shifting;
+    f.density_diffusion = sc.numerics.density_diffusion > 0.0;
     f.full_stress = sc.physics.viscosity && sc.physics.viscous_stress == PhysicsSpec::ViscousStress::full;
     return f;
 }
@@ -252,7 +253,7 @@ const nlohmann::json& cost_model() {
 }
 
 // c = c_s / N_fluid + c_p + n_ngb (c_n + c_T [η or k] + c_η [η] + c_k [k] + c_AV [AV] + c_h [adaptive h]
-//     + c_① [①] + c_C [gradient correction] + c_δ [shifting] + c_σ [full viscous stress] + c_w N_wall/N_fluid + c_r f_rebuild),
+//     + c_① [①] + c_C [gradient correction] + c_δ [shifting] + c_D [density diffusion] + c_σ [full viscous stress] + c_w N_wall/N_fluid + c_r f_rebuild),
 // coefficients per dimension, f_rebuild the neighbour-list builds per step; c_T is the transport pass that
 // viscosity and conduction share
 double cost_per_particle_step(const nlohmann::json& model, const CostFeatures& f) {
@@ -266,6 +267,7 @@ double cost_per_particle_step(const nlohmann::json& model, const CostFeatures& f
                                 (f.iterative ? coefficient(c, "per_neighbor_iterative") : 0.0) +
                                 (f.gradient_correction ? coefficient(c, "per_neighbor_gradient_correction") : 0.0) +
                                 (f.shifting ? coefficient(c, "per_neighbor_shifting") : 0.0) +
+                                (f.density_diffusion ? coefficient(c, "per_neighbor_density_diffusion") : 0.0) +
                                 (f.full_stress ? coefficient(c, "per_neighbor_full_stress") : 0.0) +
                                 f.wall_ratio * coefficient(c, "per_neighbor_wall") +
                                 f.rebuild_fraction * coefficient(c, "per_neighbor_rebuild");
@@ -328,6 +330,7 @@ nlohmann::json to_json(const Estimate& e) {
                           {"viscosity", f.viscosity}, {"conduction", f.conduction},
                           {"artificial_viscosity", f.artificial_viscosity}, {"adaptive_h", f.adaptive_h},
                           {"iterative", f.iterative}, {"gradient_correction", f.gradient_correction}, {"shifting", f.shifting},
+                          {"density_diffusion", f.density_diffusion},
                           {"full_stress", f.full_stress}}},
             {"model_version", e.model_version}};
 }

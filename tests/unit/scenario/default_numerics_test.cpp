@@ -50,6 +50,25 @@ TEST_CASE("Default numerics: shifting for liquids, not with an ideal gas; the no
     CHECK(parse_scenario(forced).numerics.shifting);
 }
 
+TEST_CASE("Default numerics: density diffusion for liquids with a continuity scheme, recorded in the normal form", "[scenario]") {
+    for (const char* scheme : {"disph-smoothed", "disph-raw"}) {
+        json liquid = liquid_spec();
+        liquid["numerics"] = {{"scheme", scheme}};
+        const Scenario s = parse_scenario(liquid);
+        CHECK(s.numerics.density_diffusion == density_diffusion_default);
+        CHECK(s.normalised.at("/numerics/density_diffusion"_json_pointer) == density_diffusion_default);
+    }
+    for (const char* scheme : {"ssph", "disph-iterative"}) {  // no continuity equation
+        json other = liquid_spec();
+        other["numerics"] = {{"scheme", scheme}};
+        CHECK(parse_scenario(other).numerics.density_diffusion == 0.0);
+    }
+    CHECK(parse_scenario(test::minimal_spec()).numerics.density_diffusion == 0.0);  // a gas: contacts stay sharp
+    json off = liquid_spec();
+    off["numerics"] = {{"density_diffusion", 0}};
+    CHECK(parse_scenario(off).numerics.density_diffusion == 0.0);
+}
+
 TEST_CASE("Default lattice: hexagonal rows stretched to tile a periodic axis, with the volume per point to match", "[scenario]") {
     json spec = liquid_spec();
     spec["boundaries"]["y"] = "periodic";  // 2 / (0.1 sqrt 3) = 11.55 periods: 12 rows pairs, squeezed by 0.962

@@ -83,7 +83,7 @@ TEST_CASE("Schema defaults: every default in the schema equals the C++ default i
     CHECK(checked.differing.empty());
     // physics 8, numerics 19 (gradient_correction and shifting have none: they follow the spec), output 4,
     // stop 1 (time is given), material 2, region 1, two wall sides 3 each.
-    CHECK(checked.count == 42);
+    CHECK(checked.count == 41);
 }
 
 TEST_CASE("Schema defaults: the minimal spec leaves every C++ default in place", "[scenario][schema]") {

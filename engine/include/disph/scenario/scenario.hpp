@@ -35,6 +35,8 @@ class SpecError : public std::runtime_error {
 // of the service's problem and of a bad server configuration.
 std::string one_line_summary(const std::vector<SpecError::Entry>& entries);
 
+inline constexpr double density_diffusion_default = 0.1;  // δ of the δ-SPH papers (Marrone et al. 2011)
+
 enum class Scheme { ssph, disph_iterative, disph_smoothed, disph_raw };
 
 // A scalar initial field: a constant or a muparser expression of x, y, z (and named constants).
@@ -125,7 +127,8 @@ struct NumericsSpec {
     bool shifting = false;                 // particle shifting (hydro/shifting_kern.hpp)
     double shifting_factor = 1.0;          // C_δ of the shifting displacement
     double wall_clearance = 0.1;           // fluid particles stay this many wall spacings inside a wall face
-    double density_diffusion = 0.0;        // δ of the δ-SPH density diffusion, ③ and ④ (hydro/density_diffusion_kern.hpp)
+    // Absent from the spec: density_diffusion_default for liquids with ③ and ④, else 0 (read.cpp).
+    double density_diffusion = 0.0;        // δ of the δ-SPH density diffusion (hydro/density_diffusion_kern.hpp)
     // The pressure in the force: absolute P, or P − p_ref with p_ref the lowest initial fluid pressure; automatic
     // chooses relative for ③ and SSPH with shifting in a domain the fluid fills and closes on every side
     // (docs/physics.md).

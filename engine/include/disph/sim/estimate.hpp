@@ -23,6 +23,7 @@ struct CostFeatures {
     bool iterative = false;        // disph-iterative pays its fixed-point iterations (≈ one per step once warm)
     bool gradient_correction = false;  // ③'s extra pass for C_i = M_i⁻¹ and the corrected force pairs
     bool shifting = false;             // the particle-shifting pass
+    bool density_diffusion = false;    // the two passes of the δ-SPH density diffusion
     bool full_stress = false;      // viscosity with /physics/viscous_stress "full" (the central full-stress pair)
     double rebuild_fraction = 0.0; // neighbour-list builds per step: 0 at rest, 1 in the estimate's upper bound
 };
