@@ -15,6 +15,9 @@ constexpr double rho_rel_tolerance = 1e-12;
 constexpr int max_iterations = 200;
 constexpr int bracket_scan_points = 64;
 constexpr int plain_newton_iterations = 8;
+constexpr double T_rel_tolerance = 1e-12;
+constexpr double T_bracket_start = 1000.0;  // [K]; the upper end doubles from here until u(T) passes u
+constexpr double T_search_max = 1e9;        // [K]; no bracket is sought beyond
 
 std::string describe_range(const ValidRange& r) {
     std::ostringstream os;
@@ -44,6 +47,35 @@ void Eos::throw_no_density(double P, double T) const {
     os << name() << ": no density gives P = " << P << " Pa at T = " << T << " K within the valid range ("
        << describe_range(valid_range()) << ")";
     throw RangeError(os.str());
+}
+
+void Eos::throw_no_temperature(double rho, double u) const {
+    std::ostringstream os;
+    os.precision(8);
+    os << name() << ": no temperature gives u = " << u << " J/kg at rho = " << rho << " kg/m^3 within the valid range ("
+       << describe_range(valid_range()) << ")";
+    throw RangeError(os.str());
+}
+
+double Eos::temperature_from_rho_u(double rho, double u) const {
+    const ValidRange r = valid_range();
+    if (!(rho >= r.rho_min && rho <= r.rho_max) || !std::isfinite(u)) throw_no_temperature(rho, u);
+    double lo = r.T_min;
+    const double u_lo = internal_energy(rho, lo);
+    if (u == u_lo) return lo;
+    if (u < u_lo) throw_no_temperature(rho, u);
+    const double T_cap = std::min(r.T_max, T_search_max);
+    double hi = std::min(std::max(2.0 * lo, T_bracket_start), T_cap);
+    while (internal_energy(rho, hi) < u) {
+        if (hi >= T_cap) throw_no_temperature(rho, u);
+        lo = hi;
+        hi = std::min(2.0 * hi, T_cap);
+    }
+    for (int it = 0; it < max_iterations && hi - lo > T_rel_tolerance * hi; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        (internal_energy(rho, mid) < u ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
 }
 
 // Plain Newton from the guess first (a solver passing the previous density converges in two or three evaluations).

@@ -50,6 +50,9 @@ class Eos {
     virtual double internal_energy(double rho, double T) const = 0;
     // Density at (P, T) by safeguarded Newton (bisection fallback); rho_guess <= 0 means "use the reference density".
     virtual double rho_from_PT(double P, double T, double rho_guess = 0) const;
+    // Temperature at which internal_energy(rho, T) = u, by bisection on a bracket within valid_range() (u rises
+    // with T where c_V > 0); throws RangeError when rho is outside the range or no T in it gives u.
+    double temperature_from_rho_u(double rho, double u) const;
     // Reference density ρ0 [kg/m^3] (a typical density of the material).
     virtual double reference_density() const = 0;
     // Where eval() is defined, also the bracket of rho_from_PT; default ρ in [0.5 ρ0, 3 ρ0] (docs/eos.md §1 (ii)), T ≥ 0.
@@ -60,6 +63,8 @@ class Eos {
     [[noreturn]] void throw_out_of_range(double rho, double T) const;
     // Throws the RangeError of rho_from_PT() when no density in valid_range() gives P at T.
     [[noreturn]] void throw_no_density(double P, double T) const;
+    // Throws the RangeError of temperature_from_rho_u().
+    [[noreturn]] void throw_no_temperature(double rho, double u) const;
 };
 
 // Builds an EOS from a material's "eos" object of the scenario spec, e.g. {"type": "kuwayama-iron"}.
