@@ -80,6 +80,10 @@ std::vector<std::string> read_string_attribute_elements(hid_t loc, const std::st
     values.reserve(n);
 
     Handle mem = checked(H5Tcopy(H5T_C_S1), H5Tclose, what, "cannot copy string type");
+    // h5py writes UTF-8 strings; HDF5 converts between ASCII and UTF-8 only when the charsets match.
+    const H5T_cset_t cset = H5Tget_cset(type.get());
+    if (cset < 0) fail(what, "cannot inspect string charset");
+    check(H5Tset_cset(mem.get(), cset), what, "cannot set string charset");
     const htri_t variable = H5Tis_variable_str(type.get());
     if (variable < 0) fail(what, "cannot inspect string type");
     if (variable > 0) {

@@ -3,6 +3,8 @@
 #include "disph/io/snapshot.hpp"
 #include "disph/io/snapshot_fields.hpp"
 
+#include <cmath>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <type_traits>
@@ -29,6 +31,33 @@ bool read_optional(hid_t loc, const char* name, T& value, const std::string& whe
     if (values.empty()) throw std::runtime_error(where + " attribute \"" + name + "\": empty");
     value = values.front();
     return true;
+}
+
+// The file's units in cgs (M, L, t, I, T) from /Units; SI when the group is absent.
+std::array<double, 5> file_units(hid_t file, const std::string& file_where) {
+    std::array<double, 5> units = unit_values_in_cgs;
+    if (!h5::has_link(file, "Units")) return units;
+    const std::string where = file_where + ":/Units";
+    Handle group = h5::open_group(file, "Units", where);
+    for (std::size_t k = 0; k < units.size(); ++k) {
+        const std::string name(unit_attribute_names[k]);
+        if (!h5::has_attribute(group.get(), name))
+            throw std::runtime_error(where + ": missing attribute \"" + name + "\"");
+        read_optional(group.get(), name.c_str(), units[k], where);
+        if (!(units[k] > 0.0) || !std::isfinite(units[k]))
+            throw std::runtime_error(where + " attribute \"" + name + "\": must be a positive number");
+    }
+    return units;
+}
+
+// The factor that turns a value of these unit exponents in the file's units into SI.
+double to_si(const std::array<double, 5>& units, const UnitExponents& e) {
+    const std::array<float, 5> powers = {e.M, e.L, e.t, e.I, e.T};
+    double factor = 1.0;
+    for (std::size_t k = 0; k < units.size(); ++k)
+        if (powers[k] != 0.0f && units[k] != unit_values_in_cgs[k])
+            factor *= std::pow(units[k] / unit_values_in_cgs[k], static_cast<double>(powers[k]));
+    return factor;
 }
 
 // Number of columns of /PartType0/Coordinates, or 0 when it is missing or not [N, cols].
@@ -92,6 +121,11 @@ SnapshotInfo read_info(hid_t file, const std::string& file_where, bool* ours) {
                 info.box_hi[k] = size[k];
         }
     }
+    if (const double length = to_si(file_units(file, file_where), fields::coordinates.units); length != 1.0)
+        for (std::size_t k = 0; k < 3; ++k) {
+            info.box_lo[k] *= length;
+            info.box_hi[k] *= length;
+        }
     if (h5::has_attribute(g, "Periodic")) {
         const auto periodic = h5::read_attribute<std::int32_t>(g, "Periodic", where);
         for (std::size_t k = 0; k < 3 && k < periodic.size(); ++k) info.periodic[k] = periodic[k] != 0;
@@ -137,27 +171,49 @@ std::string shape_text(const std::vector<hsize_t>& shape) {
 
 std::size_t count_rows(hid_t group, const std::string& group_where) {
     const std::string where = group_where + "/Coordinates";
+    if (!h5::has_link(group, "Coordinates")) throw std::runtime_error(where + ": missing required dataset");
     Handle dset = h5::open_dataset(group, "Coordinates", where);
     const auto shape = h5::shape_of(dset.get(), where);
     if (shape.empty()) throw std::runtime_error(where + ": scalar dataset, expected [N,3]");
     return static_cast<std::size_t>(shape[0]);
 }
 
+// The dataset that holds a field: its own name, or GADGET's singular MaterialID.
+std::optional<std::string> dataset_of(hid_t group, const FieldInfo& f) {
+    const std::string name(f.name);
+    if (h5::has_link(group, name)) return name;
+    if (name == fields::material_ids.name && h5::has_link(group, "MaterialID")) return std::string("MaterialID");
+    return std::nullopt;
+}
+
+struct GroupRead {
+    bool all_required = false;           // a disph file: every field
+    double table_mass = 0.0;             // /Header MassTable entry of the type
+    std::array<double, 5> units{};       // file_units
+    std::vector<std::string>* present = nullptr;  // the fields read, when wanted
+};
+
 template <int Dim>
 void read_particle_group(hid_t group, const std::string& group_where, Particles<Dim>& p, std::size_t begin,
-                         std::size_t rows, bool all_required, double table_mass) {
+                         std::size_t rows, const GroupRead& how) {
     for_each_field(p, false, [&](const FieldInfo& f, auto& member) {
         using T = typename std::decay_t<decltype(member)>::value_type;
-        const std::string name(f.name);
-        const std::string where = group_where + "/" + name;
-        if (!h5::has_link(group, name)) {
-            if (name == fields::masses.name && table_mass > 0.0) {
-                for (std::size_t i = 0; i < rows; ++i) p.m[begin + i] = table_mass;
+        const auto dataset = dataset_of(group, f);
+        if (!dataset) {
+            const std::string where = group_where + "/" + std::string(f.name);
+            if (f.name == fields::masses.name && how.table_mass > 0.0) {
+                const double m = how.table_mass * to_si(how.units, f.units);
+                for (std::size_t i = 0; i < rows; ++i) p.m[begin + i] = m;
+                if (how.present) how.present->emplace_back(f.name);
                 return;
             }
-            if (all_required || f.required_in_ic) throw std::runtime_error(where + ": missing required dataset");
+            if (how.all_required || f.required_in_ic) throw std::runtime_error(where + ": missing required dataset");
             return;
         }
+        const std::string& name = *dataset;
+        const std::string where = group_where + "/" + name;
+        if (how.present) how.present->emplace_back(f.name);
+        const double factor = to_si(how.units, f.units);
         Handle dset = h5::open_dataset(group, name, where);
         require_numeric(dset.get(), where);
         const auto shape = h5::shape_of(dset.get(), where);
@@ -168,8 +224,11 @@ void read_particle_group(hid_t group, const std::string& group_where, Particles<
             const auto cols = static_cast<std::size_t>(shape[1]);
             std::vector<double> buffer(rows * cols);
             h5::read_all(dset.get(), h5::native_type<double>(), buffer.data(), where);
+            if (factor != 1.0)  // a disph file's SI values (NaN payloads too) are kept bit for bit
+                for (double& value : buffer) value *= factor;
             for (std::size_t i = 0; i < rows; ++i) {
-                for (int k = 0; k < Dim; ++k) member[begin + i][k] = buffer[i * cols + static_cast<std::size_t>(k)];
+                for (int k = 0; k < Dim; ++k)
+                    member[begin + i][k] = buffer[i * cols + static_cast<std::size_t>(k)];
                 for (std::size_t k = Dim; k < cols; ++k)
                     if (buffer[i * cols + k] != 0.0)
                         throw std::runtime_error(where + ": row " + std::to_string(i) +
@@ -180,6 +239,9 @@ void read_particle_group(hid_t group, const std::string& group_where, Particles<
                 throw std::runtime_error(where + ": shape " + shape_text(shape) + ", expected [" +
                                          std::to_string(rows) + "]");
             h5::read_all(dset.get(), h5::native_type<T>(), member.data() + begin, where);
+            if constexpr (std::is_floating_point_v<T>)
+                if (factor != 1.0)
+                    for (std::size_t i = 0; i < rows; ++i) member[begin + i] *= factor;
         }
     });
 }
@@ -226,10 +288,12 @@ Particles<Dim> read_snapshot(const std::filesystem::path& file, SnapshotInfo* in
     Particles<Dim> p;
     p.resize(n_fluid + n_wall);
     p.n_fluid = n_fluid;
-    read_particle_group(fluid.get(), fluid_where, p, 0, n_fluid, ours, mass_table[0]);
-    if (walls) read_particle_group(walls.get(), wall_where, p, n_fluid, n_wall, ours, mass_table[wall_type]);
+    const std::array<double, 5> units = file_units(f.get(), file_where);
+    read_particle_group(fluid.get(), fluid_where, p, 0, n_fluid, {ours, mass_table[0], units, &meta.fluid_datasets});
+    if (walls) read_particle_group(walls.get(), wall_where, p, n_fluid, n_wall, {ours, mass_table[wall_type], units});
 
     meta.dimension = Dim;
+    meta.written_by_disph = ours;
     if (info != nullptr) *info = std::move(meta);
     return p;
 }

@@ -89,6 +89,17 @@ json numerics(const NumericsSpec& n) {
     return j;
 }
 
+json initial_conditions(const InitialConditionsSpec& ic) {
+    json j = {{"file", ic.file}};
+    if (!ic.material_ids.empty()) {
+        j["material_ids"] = json::object();
+        for (const auto& [id, name] : ic.material_ids) j["material_ids"][std::to_string(id)] = name;
+    }
+    if (ic.material) j["material"] = *ic.material;
+    if (ic.wall_spacing) j["wall_spacing"] = *ic.wall_spacing;
+    return j;
+}
+
 }  // namespace
 
 json normalise(const Scenario& s) {
@@ -99,7 +110,7 @@ json normalise(const Scenario& s) {
     j["materials"] = json::array();
     for (const auto& m : s.materials) j["materials"].push_back(material(m));
     if (s.initial_conditions) {
-        j["initial_conditions"] = *s.initial_conditions;
+        j["initial_conditions"] = initial_conditions(*s.initial_conditions);
     } else {
         j["regions"] = json::array();
         for (const auto& r : s.regions) j["regions"].push_back(region(r, dim));

@@ -94,6 +94,21 @@ RegionSpec read_region(const json& j, int dim, double top, const std::string& po
     return r;
 }
 
+// A string is the file alone; the object form adds the material mapping and the wall spacing.
+InitialConditionsSpec read_initial_conditions(const json& j) {
+    InitialConditionsSpec ic;
+    if (j.is_string()) {
+        ic.file = j.get<std::string>();
+        return ic;
+    }
+    ic.file = j.at("file").get<std::string>();
+    if (const auto it = j.find("material_ids"); it != j.end())
+        for (const auto& [id, name] : it->items()) ic.material_ids[std::stoll(id)] = name.get<std::string>();
+    if (j.contains("material")) ic.material = j.at("material").get<std::string>();
+    if (j.contains("wall_spacing")) ic.wall_spacing = j.at("wall_spacing").get<double>();
+    return ic;
+}
+
 SideSpec read_side(const json& j, int dim, const std::string& pointer) {
     SideSpec s;
     s.type = from_name(side_names, j.at("type").get<std::string>());
@@ -233,7 +248,7 @@ Scenario read_scenario(const json& spec) {
     if (const auto it = spec.find("regions"); it != spec.end()) {
         for (std::size_t i = 0; i < it->size(); ++i) s.regions.push_back(read_region((*it)[i], dim, s.domain_max[static_cast<std::size_t>(dim - 1)], at("/regions", i)));
     }
-    if (spec.contains("initial_conditions")) s.initial_conditions = spec.at("initial_conditions").get<std::string>();
+    if (spec.contains("initial_conditions")) s.initial_conditions = read_initial_conditions(spec.at("initial_conditions"));
 
     s.boundaries = read_boundaries(spec.at("boundaries"), dim);
     s.physics = read_physics(section(spec, "physics"), dim);

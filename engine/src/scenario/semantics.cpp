@@ -185,6 +185,15 @@ void check_regions(Scenario& s) {
     }
 }
 
+// The materials the file's particles are mapped to must exist (their indices are kept for the import).
+void check_initial_conditions(Scenario& s) {
+    if (!s.initial_conditions) return;
+    auto& ic = *s.initial_conditions;
+    for (const auto& [id, name] : ic.material_ids)
+        ic.material_index[id] = material_index(s, name, at("/initial_conditions/material_ids", std::to_string(id)));
+    if (ic.material) ic.material_index_of_all = material_index(s, *ic.material, "/initial_conditions/material");
+}
+
 void check_side(const SideSpec& side, int axis, const std::string& pointer) {
     if (side.type != SideSpec::Type::wall) return;
     const auto K = static_cast<std::size_t>(axis);
@@ -254,6 +263,7 @@ void check_semantics(Scenario& s) {
     check_materials(s);
     check_boundaries(s);
     check_regions(s);
+    check_initial_conditions(s);
     check_column(s);
     check_free_surface(s);
     check_gradient_correction(s);

@@ -101,7 +101,8 @@ WallLattice wall_lattice(const Scenario& s, double spacing_hint, double h_max_hi
     if (!any_wall(s)) return w;
     if (s.regions.empty() || !shared_region_lattice(s, w)) {
         w = WallLattice{};
-        w.spacing = spacing_hint;
+        w.spacing = s.initial_conditions && s.initial_conditions->wall_spacing ? *s.initial_conditions->wall_spacing
+                                                                                : spacing_hint;
         if (!s.regions.empty()) {
             w.spacing = std::numeric_limits<double>::infinity();
             for (const auto& r : s.regions) w.spacing = std::min(w.spacing, r.spacing);

@@ -4,6 +4,7 @@
 #include "disph/io/snapshot.hpp"
 #include "disph/parallel/thread_count.hpp"
 #include "disph/scenario/builder.hpp"
+#include "disph/sim/initial_conditions.hpp"
 #include "disph/sim/simulation.hpp"
 #include "disph/version.hpp"
 
@@ -229,9 +230,7 @@ std::vector<double> output_times(const Scenario& sc) {
 template <int Dim>
 Particles<Dim> initial_fluid(const Scenario& sc) {
     if (!sc.initial_conditions) return build_fluid<Dim>(sc, make_materials(sc));
-    Particles<Dim> p = io::read_snapshot<Dim>(*sc.initial_conditions);
-    p.resize(p.n_fluid);  // walls come from the scenario
-    return p;
+    return read_initial_conditions<Dim>(sc);
 }
 
 template Particles<2> initial_fluid<2>(const Scenario&);

@@ -77,6 +77,23 @@ const std::vector<BadSpec> bad_specs = {
     {"wall velocity along the normal", [](json& j) { j["boundaries"]["y"]["lower"]["wall_velocity"] = {1, 1}; }, "/boundaries/y/lower/wall_velocity/1"},
     {"regions and initial conditions", [](json& j) { j["initial_conditions"] = "ic.hdf5"; }, "/initial_conditions"},
     {"neither regions nor initial conditions", [](json& j) { j.erase("regions"); }, "/regions"},
+    {"initial conditions: unknown key",
+     [](json& j) { j.erase("regions"); j["initial_conditions"] = {{"file", "ic.hdf5"}, {"spacing", 1}}; },
+     "/initial_conditions/spacing"},
+    {"initial conditions: no file", [](json& j) { j.erase("regions"); j["initial_conditions"] = {{"material", "gas"}}; },
+     "/initial_conditions/file"},
+    {"initial conditions: a material id that is not an integer",
+     [](json& j) { j.erase("regions"); j["initial_conditions"] = {{"file", "ic.hdf5"}, {"material_ids", {{"iron", "gas"}}}}; },
+     "/initial_conditions/material_ids/iron"},
+    {"initial conditions: an id mapped to an unknown material",
+     [](json& j) { j.erase("regions"); j["initial_conditions"] = {{"file", "ic.hdf5"}, {"material_ids", {{"100", "iron"}}}}; },
+     "/initial_conditions/material_ids/100"},
+    {"initial conditions: an unknown material for all",
+     [](json& j) { j.erase("regions"); j["initial_conditions"] = {{"file", "ic.hdf5"}, {"material", "iron"}}; },
+     "/initial_conditions/material"},
+    {"initial conditions: a wall spacing of 0",
+     [](json& j) { j.erase("regions"); j["initial_conditions"] = {{"file", "ic.hdf5"}, {"wall_spacing", 0}}; },
+     "/initial_conditions/wall_spacing"},
     {"periodic length not a multiple of the spacing", [](json& j) { j["regions"][0]["spacing"] = 0.3; }, "/regions/0/spacing"},
     {"periodic length the hexagonal rows cannot tile within 5 %", [](json& j) { j["regions"][0]["spacing"] = 0.5; j["boundaries"]["y"] = "periodic"; }, "/regions/0/spacing"},
     {"periodic length not a multiple of the face-centred period", [](json& j) { j["regions"][0]["lattice"] = "face-centred"; }, "/regions/0/spacing"},
@@ -196,6 +213,11 @@ TEST_CASE("Bad specs: valid variations are accepted", "[scenario][errors]") {
             j["regions"][0]["temperature"] = {{"adiabatic", {{"temperature", 1.5}}}};
         },
         [](json& j) { j.erase("regions"); j["initial_conditions"] = "ic.hdf5"; },
+        [](json& j) {
+            j.erase("regions");
+            j["initial_conditions"] = {{"file", "ic.hdf5"}, {"material_ids", {{"-1", "gas"}, {"0", "gas"}}},
+                                       {"material", "gas"}, {"wall_spacing", 0.1}};
+        },
         [](json& j) { j["description"] = "text"; },
         [](json& j) { j["materials"][0]["c_V"] = 2.0; },
     };

@@ -101,3 +101,17 @@ TEST_CASE("Examples: sod-2d has equal-mass particles, dx on the dense side and d
     CHECK(dense == 200 * 24);            // 200 columns of 24 rows
     CHECK(p.size() - dense == 100 * 6);  // columns 2 dx apart, 6 points each in the 24 dx period
 }
+
+TEST_CASE("Examples: initial conditions given as a file name normalise to the object form, idempotently",
+          "[scenario][examples]") {
+    nlohmann::json spec = test::minimal_spec();
+    spec.erase("regions");
+    spec["initial_conditions"] = "ic.hdf5";
+    const Scenario s = parse_scenario(spec);
+    CHECK(s.normalised.at("initial_conditions") == nlohmann::json{{"file", "ic.hdf5"}});
+    spec["initial_conditions"] = {{"file", "ic.hdf5"}, {"material_ids", {{"100", "gas"}}}, {"wall_spacing", 0.1}};
+    const Scenario full = parse_scenario(spec);
+    CHECK(full.normalised.at("initial_conditions") == spec.at("initial_conditions"));
+    CHECK(parse_scenario(full.normalised).normalised == full.normalised);
+    CHECK(full.initial_conditions->material_index.at(100) == 0);
+}

@@ -29,6 +29,10 @@ struct SnapshotInfo {
     std::optional<double> thermal_integrated, thermal_rate;  // [J], [W]
     std::optional<double> closed_volume;  // Simulation::closed_volume() [m^Dim], where it applies
     std::optional<double> pressure_reference;  // Simulation::pressure_reference() [Pa], where it applies
+    // read_snapshot sets these: whether disph wrote the file (else it is SWIFT/GADGET initial conditions), and the
+    // /PartType0 fields it holds, by their names in the layout (a GADGET "MaterialID" counts as "MaterialIDs").
+    bool written_by_disph = false;
+    std::vector<std::string> fluid_datasets;
 };
 
 // Writes file (via file.tmp, fsync, rename). Besides the contract datasets it stores the state a bitwise
@@ -46,8 +50,11 @@ void write_snapshot(const std::filesystem::path& file, const Particles<Dim>& p, 
 //   /PartType0/Velocities   [N,3] or [N,Dim]
 //   /PartType0/Masses       [N]  (or a non-zero /Header MassTable[0])
 //   /PartType0/SmoothingLength, /PartType0/ParticleIDs  [N]
-// and optionally Density, InternalEnergy, Temperature, MaterialIDs and every other dataset of the layout;
-// /PartType2 (walls) is optional. Fields not in the file are zero. Any numeric type is converted.
+// and optionally Density, InternalEnergy, Temperature, MaterialIDs (or GADGET's MaterialID) and every other
+// dataset of the layout; /PartType2 (walls) is optional. Fields not in the file are zero (info->fluid_datasets
+// says which were read; sim/initial_conditions.hpp completes them). Any numeric type is converted. Values are
+// converted to SI from the units of /Units ("Unit length in cgs (U_L)" …; every one of the five when the group
+// is there, SI without it), the box too.
 // Throws std::runtime_error naming the file and dataset (missing file or dataset, wrong shape or dimension).
 template <int Dim>
 Particles<Dim> read_snapshot(const std::filesystem::path& file, SnapshotInfo* info = nullptr);

@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -147,6 +148,19 @@ struct StopSpec {
     std::uint64_t steps = 0;               // 0 = no step limit
 };
 
+// Particles read from an HDF5 file instead of regions (docs/initial-conditions.md): a disph snapshot, or SWIFT/GADGET
+// initial conditions, whose missing density, temperature and materials follow from the spec.
+struct InitialConditionsSpec {
+    std::string file;                      // a path; the job service accepts only "upload:sha256:<hex>" (docs/api.md)
+    // File MaterialIDs -> spec materials, given explicitly (/initial_conditions/material_ids); ids absent here go
+    // through the SWIFT table of io/swift_materials.hpp. Indices are resolved by check_semantics.
+    std::map<std::int64_t, std::string> material_ids;
+    std::map<std::int64_t, int> material_index;
+    std::optional<std::string> material;   // every particle's material when the file has no MaterialIDs
+    std::optional<int> material_index_of_all;  // its index (check_semantics)
+    std::optional<double> wall_spacing;    // spacing of the wall lattice around the particles [m]
+};
+
 struct Scenario {
     std::string name;
     std::string description;               // free text, may be empty
@@ -154,7 +168,7 @@ struct Scenario {
     std::array<double, 3> domain_min{}, domain_max{};
     std::vector<MaterialSpec> materials;
     std::vector<RegionSpec> regions;
-    std::optional<std::string> initial_conditions;  // HDF5 file in the snapshot layout, replaces regions
+    std::optional<InitialConditionsSpec> initial_conditions;  // replaces regions
     std::array<AxisBoundary, 3> boundaries{};
     PhysicsSpec physics;
     NumericsSpec numerics;

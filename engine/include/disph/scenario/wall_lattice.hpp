@@ -30,7 +30,8 @@ struct WallLattice {
 };
 
 // The wall lattice of a scenario. The hints serve when the scenario has no regions (particles read from a file):
-// the spacing is the smallest fluid h over h_factor, and the layers reach the support 2 h of the largest h.
+// the spacing is /initial_conditions/wall_spacing or else the smallest fluid h over h_factor, and the layers reach
+// the support 2 h of the largest h.
 WallLattice wall_lattice(const Scenario& s, double spacing_hint = 0.0, double h_max_hint = 0.0);
 
 // An upper bound on the lattice points wall_points visits (its work), without visiting them.
