@@ -153,6 +153,16 @@ if status == 0:
     check(np.array_equal(s["Density"], rho_lattice), "the file's Density is kept")
     check(np.max(np.abs(s["Temperature"] / T_lattice - 1)) < 1e-9, "T(rho, u(rho, T)) = T to 1e-9")
 
+# /initial_conditions/wall_spacing sets the wall lattice: at 12.5 m, 40 columns and ceil(2h/12.5) = 6 layers per
+# wall (the default, h/h_factor = 25 m, gives 20 columns and 3 layers).
+status, err, out = run(ic_spec(WORK / "swift-rho.hdf5", wall_spacing=SPACING / 2), "wall-spacing")
+check(status == 0, f"a finer wall spacing runs ({err.strip()[-300:]})")
+if status == 0:
+    with h5py.File(out / "snapshot_0000.hdf5") as f:
+        walls = f["PartType2/Coordinates"][:]
+    check(len(walls) == 2 * 40 * 6, f"the walls hold 2 x 40 x 6 particles ({len(walls)})")
+    check(np.allclose(np.diff(np.unique(walls[:, 0])), SPACING / 2), "the wall columns are 12.5 m apart")
+
 # 3. The same particles in cgs (g, cm, s) with float32 values come back in SI.
 write_ic(WORK / "cgs.hdf5", lattice, datasets=SWIFT_FIELDS + ["Density"], material_ids=100, units=(1.0, 1.0, 1.0))
 status, err, out = run(ic_spec(WORK / "cgs.hdf5"), "cgs")
