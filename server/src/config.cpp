@@ -40,6 +40,7 @@ void apply_config(Config& c, const nlohmann::json& j) {
     take(j, "max_attempts", c.max_attempts);
     if (const auto l = j.find("limits"); l != j.end()) {
         take(*l, "max_body_bytes", c.limits.max_body_bytes);
+        take(*l, "max_upload_bytes", c.limits.max_upload_bytes);
         take(*l, "max_particles", c.limits.max_particles);
         take(*l, "max_memory_bytes", c.limits.max_memory_bytes);
         take(*l, "max_steps", c.limits.max_steps);

@@ -7,6 +7,7 @@
 #include "disph/server/http_range.hpp"
 #include "disph/server/problem.hpp"
 #include "disph/server/submission.hpp"
+#include "disph/server/uploads.hpp"
 #include "disph/sim/estimate.hpp"
 #include "disph/version.hpp"
 
@@ -147,7 +148,7 @@ Response post_job(Context& ctx, const Request& req, const Params&) {
             return bad_request("Idempotency-Key must be 1 to 128 printable ASCII characters");
         key = *k;
     }
-    auto checked = check_submission(req, ctx.config.limits, ctx.config.threads_per_job);
+    auto checked = check_submission(req, ctx.config);
     if (auto* p = std::get_if<Problem>(&checked)) return to_response(*p);
     const auto& spec = std::get<CheckedSpec>(checked);
     NewJob job;
@@ -364,8 +365,24 @@ Response get_diagnostics(Context& ctx, const Request& req, const Params& p) {
     return json_response(200, diagnostics_json(csv));
 }
 
+Response post_file(Context& ctx, const Request& req, const Params&) {
+    if (const std::string media = req.media_type(); media != "application/x-hdf5" && media != "application/octet-stream")
+        return to_response(problem(415, "unsupported-media-type", "Unsupported media type",
+                                   "upload an HDF5 file with Content-Type: application/x-hdf5"));
+    if (!looks_like_hdf5(req.body))
+        return to_response(problem(400, "not-hdf5", "Not an HDF5 file",
+                                   "the body does not begin with the HDF5 signature (\\211HDF\\r\\n\\032\\n)"));
+    const StoredUpload stored = store_upload(ctx.config, req.body);
+    const std::string reference = upload_reference(stored.sha256);
+    Response r = json_response(stored.created ? 201 : 200,
+                               {{"id", reference}, {"sha256", stored.sha256}, {"size", req.body.size()},
+                                {"initial_conditions", reference}});
+    r.set("Location", "/v1/files/" + stored.sha256);
+    return r;
+}
+
 Response post_validate(Context& ctx, const Request& req, const Params&) {
-    auto checked = check_submission(req, ctx.config.limits, ctx.config.threads_per_job);
+    auto checked = check_submission(req, ctx.config);
     if (auto* p = std::get_if<Problem>(&checked)) return to_response(*p);
     const auto& spec = std::get<CheckedSpec>(checked);
     const Estimate& e = spec.estimate;

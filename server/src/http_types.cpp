@@ -1,5 +1,7 @@
 #include "disph/server/http_types.hpp"
 
+#include <cctype>
+
 namespace disph::server {
 
 namespace {
@@ -10,6 +12,15 @@ int hex_value(char c) {
     return -1;
 }
 }  // namespace
+
+std::string Request::media_type() const {
+    const std::string* ct = header("content-type");
+    if (!ct) return {};
+    std::string base = ct->substr(0, ct->find(';'));
+    while (!base.empty() && base.back() == ' ') base.pop_back();
+    for (auto& c : base) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return base;
+}
 
 std::optional<std::string> percent_decode(const std::string& text, bool plus_is_space) {
     std::string out;

@@ -5,6 +5,7 @@
 #include "disph/scenario/scenario.hpp"
 #include "disph/server/crypto.hpp"
 #include "disph/server/handlers.hpp"
+#include "disph/server/uploads.hpp"
 #include "disph/sim/runner.hpp"
 #include "disph/sim/simulation.hpp"
 
@@ -224,6 +225,7 @@ void JobRunner::run_claimed(Store& store, const ClaimedJob& job) {
     Scenario sc;
     try {
         sc = parse_scenario(nlohmann::json::parse(job.spec));
+        if (sc.initial_conditions) sc.initial_conditions->file = resolve_upload(config_, sc.initial_conditions->file);
     } catch (const std::exception& e) {
         log.line(std::string("invalid spec: ") + e.what());
         store.finish(job.id, "failed", "invalid-spec", e.what());
@@ -297,6 +299,10 @@ void JobRunner::run_claimed(Store& store, const ClaimedJob& job) {
     } catch (const fs::filesystem_error& e) {
         log.line(std::string("error: ") + e.what());
         store.finish(job.id, "failed", "io-error", e.what());
+        return;
+    } catch (const SpecError& e) {  // the initial conditions do not fit the spec
+        log.line(std::string("invalid spec: ") + e.what());
+        store.finish(job.id, "failed", "invalid-spec", e.what());
         return;
     } catch (const std::exception& e) {
         log.line(std::string("error: ") + e.what());

@@ -31,6 +31,7 @@ const std::vector<Route>& routes() {
         {"POST", {"v1", "jobs", ":id", "retry"}, retry_job, "submit"},
         {"DELETE", {"v1", "jobs", ":id", "data"}, delete_data, "submit"},
         {"POST", {"v1", "validate"}, post_validate, "read"},
+        {"POST", {"v1", "files"}, post_file, "submit"},
         {"GET", {"v1", "schemas", "scenario"}, get_scenario_schema, "read"},
         {"GET", {"healthz"}, get_health, ""},
         {"GET", {"v1", "healthz"}, get_health, ""},
@@ -131,23 +132,35 @@ Response with_instance(Response r, const Request& req) {
     return r;
 }
 
+bool is_upload(const Request& req) {
+    const auto segs = segments(req.path);
+    return req.method == "POST" && segs && *segs == std::vector<std::string>{"v1", "files"};
+}
+
+// Above this size a body is refused with 413, whatever the method.
+std::uint64_t size_limit(const Context& ctx, const Request& req) {
+    return is_upload(req) ? ctx.config.limits.max_upload_bytes : ctx.config.limits.max_body_bytes;
+}
+
 }  // namespace
 
-Response payload_too_large(const Context& ctx, const std::string& path) {
+Response payload_too_large(const Context& ctx, const Request& header_only) {
+    const bool upload = is_upload(header_only);
+    const std::uint64_t limit = size_limit(ctx, header_only);
     Problem p = problem(413, "payload-too-large", "Request body too large",
-                        "the body limit is " + std::to_string(ctx.config.limits.max_body_bytes) + " bytes");
-    p.extra["limit"] = {{"name", "max_body_bytes"}, {"allowed", ctx.config.limits.max_body_bytes}};
-    p.instance = path;
+                        std::string(upload ? "the upload limit is " : "the body limit is ") + std::to_string(limit) + " bytes");
+    p.extra["limit"] = {{"name", upload ? "max_upload_bytes" : "max_body_bytes"}, {"allowed", limit}};
+    p.instance = header_only.path;
     p.headers = {{"Connection", "close"}};
     return to_response(p);
 }
 
 std::uint64_t body_limit(const Context& ctx, const Request& header_only) {
-    return header_only.method == "POST" ? ctx.config.limits.max_body_bytes : 0;
+    return header_only.method == "POST" ? size_limit(ctx, header_only) : 0;
 }
 
 std::optional<Response> early_response(Context& ctx, const Request& req, std::optional<std::uint64_t> content_length) {
-    if (content_length && *content_length > ctx.config.limits.max_body_bytes) return payload_too_large(ctx, req.path);
+    if (content_length && *content_length > size_limit(ctx, req)) return payload_too_large(ctx, req);
     const bool has_body = content_length.value_or(0) > 0 || req.header("transfer-encoding");
     if (const auto segs = segments(req.path); segs && has_body) {
         if (auto err = route_error(find_route(*segs, req.method), req)) {  // 404 or 405 without reading the body

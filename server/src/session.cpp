@@ -218,7 +218,7 @@ void Session::read_body() {
 
 void Session::on_body(beast::error_code ec) {
     if (ec == http::error::body_limit) {
-        respond(payload_too_large(state_.ctx, req_.path), false);
+        respond(payload_too_large(state_.ctx, req_), false);
         return;
     }
     if (ec == beast::error::timeout || ec == http::error::end_of_stream || ec == net::error::eof ||

@@ -2,8 +2,10 @@
 
 #include "disph/scenario/json_bounds.hpp"
 #include "disph/scenario/scenario.hpp"
+#include "disph/server/uploads.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <iomanip>
 #include <sstream>
 
@@ -31,14 +33,6 @@ std::string seconds(double s) {
     std::ostringstream os;
     os << std::setprecision(3) << s;
     return os.str();
-}
-
-bool is_json_content_type(const std::string* ct) {
-    if (!ct) return false;
-    std::string base = ct->substr(0, ct->find(';'));
-    while (!base.empty() && base.back() == ' ') base.pop_back();
-    for (auto& c : base) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return base == "application/json";
 }
 
 // The limits on work done before the estimate: the stop step and the lattice that build_walls scans.
@@ -86,10 +80,36 @@ std::optional<Problem> check_estimate(const Estimate& e, const Scenario& sc, con
     return std::nullopt;
 }
 
+// The service reads no file of the spec's choosing: initial conditions come from POST /v1/files, by reference.
+std::optional<Problem> check_upload(const nlohmann::json& spec, const Config& config, const std::string& prefix) {
+    const auto it = spec.find("initial_conditions");
+    if (it == spec.end()) return std::nullopt;
+    std::string pointer = prefix + "/initial_conditions";
+    const nlohmann::json* file = &*it;
+    if (it->is_object() && it->contains("file")) {
+        file = &it->at("file");
+        pointer += "/file";
+    }
+    if (!file->is_string()) return std::nullopt;  // the schema names what is wrong
+    const auto sha = parse_upload_reference(file->get<std::string>());
+    if (!sha)
+        return spec_problem(pointer, "the job service reads initial conditions only from files uploaded with POST "
+                                     "/v1/files: give the \"upload:sha256:<hex>\" reference it answers, not a path");
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(upload_path(config, *sha), ec)) {
+        Problem p = problem(422, "unknown-upload", "Unknown upload",
+                            pointer + ": no file with SHA-256 " + *sha + " was uploaded; upload it with POST /v1/files");
+        p.errors.push_back({pointer, "no uploaded file with SHA-256 " + *sha});
+        return p;
+    }
+    return std::nullopt;
+}
+
 }  // namespace
 
-std::variant<CheckedSpec, Problem> check_submission(const Request& req, const Limits& limits, int threads) {
-    if (!is_json_content_type(req.header("content-type")))
+std::variant<CheckedSpec, Problem> check_submission(const Request& req, const Config& config) {
+    const Limits& limits = config.limits;
+    if (req.media_type() != "application/json")
         return problem(415, "unsupported-media-type", "Unsupported media type",
                        "the body must be a scenario spec with Content-Type: application/json");
     nlohmann::json body;
@@ -122,15 +142,13 @@ std::variant<CheckedSpec, Problem> check_submission(const Request& req, const Li
             name = n.get<std::string>();
         }
     }
-    if (spec->contains("initial_conditions"))
-        return spec_problem(prefix + "/initial_conditions",
-                            "reading particles from a server-side file is not offered by the job service; give regions");
+    if (auto p = check_upload(*spec, config, prefix)) return *p;
 
     CheckedSpec out;
     try {
         const Scenario sc = parse_scenario(*spec);
         if (auto p = check_work(sc, bound_size(sc), limits, prefix)) return *p;
-        out.estimate = estimate_spec(sc, threads);
+        out.estimate = estimate_spec(sc, config.threads_per_job);
         if (auto p = check_estimate(out.estimate, sc, limits, prefix)) return *p;
         out.normalised = sc.normalised;
         out.name = name.empty() ? sc.name : name;

@@ -21,3 +21,4 @@ endfunction()
 disph_loopback_tests(disphd_loopback.py server.loopback lifecycle bad-input crash concurrency downloads auth shutdown limits)
 disph_loopback_tests(disphd_hardening.py server.hardening hostile-json costly-specs validate-cost handler-timeout stuck-queue job-data rate-limit worker-faults data-lock restarts disk-full output-quota
                      permissions ownership http-protocol slowloris kill-cycles)
+disph_loopback_tests(disphd_uploads.py server.uploads upload refusals)

@@ -12,6 +12,9 @@ namespace disph::server {
 
 struct Limits {
     std::uint64_t max_body_bytes = 8u << 20;
+    // An initial-conditions file of POST /v1/files, held in memory while it is checked and stored. 256 MiB: about
+    // 2.8 million particles of SWIFT's IC datasets in double precision (96 bytes each).
+    std::uint64_t max_upload_bytes = 256ull << 20;
     std::uint64_t max_particles = 2'000'000;
     std::uint64_t max_memory_bytes = 4ull << 30;
     std::uint64_t max_steps = 10'000'000;

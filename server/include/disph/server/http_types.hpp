@@ -27,6 +27,8 @@ struct Request {
         auto it = headers.find(lower_name);
         return it == headers.end() ? nullptr : &it->second;
     }
+    // The Content-Type without its parameters, in lower case ("application/json"); empty without the header.
+    std::string media_type() const;
 };
 
 // A byte range of a file sent as the response body, streamed in chunks by the session.

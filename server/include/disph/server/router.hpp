@@ -14,10 +14,11 @@ Response handle(Context& ctx, Request& req);   // sets req.caller and req.admin 
 // body limit. nullopt: read the body (up to body_limit) and call handle().
 std::optional<Response> early_response(Context& ctx, const Request& header_only, std::optional<std::uint64_t> content_length);
 
-// The body limit of a request: max_body_bytes for POST, else 0 (bodies of other methods are refused).
+// The body limit of a request: max_upload_bytes for POST /v1/files, max_body_bytes for other POSTs, else 0
+// (bodies of other methods are refused).
 std::uint64_t body_limit(const Context& ctx, const Request& header_only);
 
-// 413 as a response.
-Response payload_too_large(const Context& ctx, const std::string& path);
+// 413 as a response, naming the limit of the request (body_limit).
+Response payload_too_large(const Context& ctx, const Request& header_only);
 
 }  // namespace disph::server

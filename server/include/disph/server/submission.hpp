@@ -23,7 +23,8 @@ struct CheckedSpec {
 };
 
 // The body is a spec, or {"scenario": spec, "name": "..."}. The JSON depth, the spec, then every limit
-// from the spec alone (bound_size, estimate_spec on `threads`): nothing is built, no particle allocated.
-std::variant<CheckedSpec, Problem> check_submission(const Request& req, const Limits& limits, int threads);
+// from the spec alone (bound_size, estimate_spec on config.threads_per_job): nothing is built, no particle
+// allocated. Initial conditions must be a file uploaded before (uploads.hpp), named by its reference.
+std::variant<CheckedSpec, Problem> check_submission(const Request& req, const Config& config);
 
 }  // namespace disph::server
