@@ -50,6 +50,7 @@ int fetch_job(Context& ctx, const FetchArgs& args);
 int validate_spec(Context& ctx, const std::string& spec, const std::vector<std::string>& sets);
 int show_schema(Context& ctx);
 int show_health(Context& ctx);
+int upload_file(Context& ctx, const std::filesystem::path& file);
 
 // Reads a spec file ("-" = stdin) and applies --set overrides; throws std::runtime_error with a clear line.
 nlohmann::json read_spec(const std::string& file, const std::vector<std::string>& sets);

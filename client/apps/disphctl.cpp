@@ -103,6 +103,11 @@ int main(int argc, char** argv) {
     validate_cmd->add_option("SPEC", spec, "scenario spec (JSON file, - for stdin)")->required();
     validate_cmd->add_option("--set", sets, "override one value by JSON pointer");
 
+    std::string upload_path;
+    auto* upload_cmd = app.add_subcommand(
+        "upload", "upload an HDF5 initial-conditions file; prints the reference to give as /initial_conditions");
+    upload_cmd->add_option("FILE", upload_path, "SWIFT/GADGET initial conditions or a disph snapshot")->required();
+
     auto* schema_cmd = app.add_subcommand("schema", "print the server's scenario JSON schema");
     auto* health_cmd = app.add_subcommand("health", "check that the server answers (exit 0 if healthy)");
 
@@ -138,6 +143,7 @@ int main(int argc, char** argv) {
         if (*fetch_cmd) return fetch_job(ctx, fetch);
         if (*logs_cmd) return show_log(ctx, id);
         if (*validate_cmd) return validate_spec(ctx, spec, sets);
+        if (*upload_cmd) return upload_file(ctx, upload_path);
         if (*schema_cmd) return show_schema(ctx);
         if (*health_cmd) return show_health(ctx);
     } catch (const UsageError& err) {

@@ -91,7 +91,7 @@ class BeastTransport final : public Transport {
         req.set(http::field::connection, "close");
         for (const auto& [name, value] : request.headers) req.set(name, value);
         if (!request.body.empty()) {
-            req.set(http::field::content_type, "application/json");
+            if (!request.headers.contains("Content-Type")) req.set(http::field::content_type, "application/json");
             req.body() = request.body;
         }
         req.prepare_payload();

@@ -365,20 +365,34 @@ Response get_diagnostics(Context& ctx, const Request& req, const Params& p) {
     return json_response(200, diagnostics_json(csv));
 }
 
+namespace {
+
+nlohmann::json upload_json(const std::string& sha256, std::uint64_t size) {
+    const std::string reference = upload_reference(sha256);
+    return {{"id", reference}, {"sha256", sha256}, {"size", size}, {"initial_conditions", reference}};
+}
+
+}  // namespace
+
 Response post_file(Context& ctx, const Request& req, const Params&) {
     if (const std::string media = req.media_type(); media != "application/x-hdf5" && media != "application/octet-stream")
         return to_response(problem(415, "unsupported-media-type", "Unsupported media type",
                                    "upload an HDF5 file with Content-Type: application/x-hdf5"));
     if (!looks_like_hdf5(req.body))
-        return to_response(problem(400, "not-hdf5", "Not an HDF5 file",
+        return to_response(problem(400, "invalid-upload", "Not an HDF5 file",
                                    "the body does not begin with the HDF5 signature (\\211HDF\\r\\n\\032\\n)"));
     const StoredUpload stored = store_upload(ctx.config, req.body);
-    const std::string reference = upload_reference(stored.sha256);
-    Response r = json_response(stored.created ? 201 : 200,
-                               {{"id", reference}, {"sha256", stored.sha256}, {"size", req.body.size()},
-                                {"initial_conditions", reference}});
+    Response r = json_response(stored.created ? 201 : 200, upload_json(stored.sha256, req.body.size()));
     r.set("Location", "/v1/files/" + stored.sha256);
     return r;
+}
+
+Response get_file(Context& ctx, const Request&, const Params& p) {
+    const auto sha = parse_upload_reference(upload_reference(p.at(0)));
+    std::error_code ec;
+    const std::uint64_t size = sha ? fs::file_size(upload_path(ctx.config, *sha), ec) : 0;
+    if (!sha || ec) return not_found("no upload '" + p.at(0).substr(0, 64) + "' (uploads are named by their sha256)");
+    return json_response(200, upload_json(*sha, size));
 }
 
 Response post_validate(Context& ctx, const Request& req, const Params&) {

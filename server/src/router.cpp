@@ -32,6 +32,7 @@ const std::vector<Route>& routes() {
         {"DELETE", {"v1", "jobs", ":id", "data"}, delete_data, "submit"},
         {"POST", {"v1", "validate"}, post_validate, "read"},
         {"POST", {"v1", "files"}, post_file, "submit"},
+        {"GET", {"v1", "files", ":sha256"}, get_file, "read"},
         {"GET", {"v1", "schemas", "scenario"}, get_scenario_schema, "read"},
         {"GET", {"healthz"}, get_health, ""},
         {"GET", {"v1", "healthz"}, get_health, ""},

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # disphctl against a real disphd on an ephemeral loopback port: submit --wait, status, list, logs,
-# idempotent submit, cancel, fetch with resumed downloads (sha256 checked), validate with an error,
+# idempotent submit, cancel, fetch with resumed downloads (sha256 checked), upload of initial conditions
+# and a job from them, validate with an error,
 # schema, exit statuses, a 429 retried into one job, authentication (exit 4), and the OpenAPI
 # document's operations answered by the server.
 # usage: disphctl_loopback.sh DISPHCTL DISPHD SOURCE_DIR WORK_DIR GROUP
@@ -148,6 +149,41 @@ expect 3 "status --watch of a dismissed job" -- "${ctl[@]}" status "$long" --wat
 contains out "dismissed" "the watch ends with dismissed"
 expect 1 "cancel again" -- "${ctl[@]}" cancel "$long"
 contains err "409" "409 for cancelling an ended job"
+
+# --- upload: initial conditions by reference ------------------------------------------------------
+$py - "$work/ic.hdf5" "$work/ic.json" <<'PY'
+import json, sys
+import h5py, numpy as np
+n, dx = 10, 0.1
+g = (np.arange(n) + 0.5) * dx
+x, y = np.meshgrid(g, g)
+with h5py.File(sys.argv[1], "w") as f:   # SWIFT layout, an ideal gas (material id 0) with u only
+    f.create_group("Header").attrs["Dimension"] = np.array([2], dtype="i4")
+    p = f.create_group("PartType0")
+    p["Coordinates"] = np.column_stack([x.ravel(), y.ravel(), np.zeros(n * n)])
+    p["Velocities"] = np.zeros((n * n, 3))
+    p["Masses"] = np.full(n * n, dx * dx)
+    p["SmoothingLength"] = np.full(n * n, 1.3 * dx)
+    p["InternalEnergy"] = np.full(n * n, 718 * 300.0)
+    p["ParticleIDs"] = np.arange(n * n, dtype="u8")
+    p["MaterialIDs"] = np.zeros(n * n, dtype="i4")
+json.dump({"name": "uploaded", "dimension": 2, "domain": {"min": [0, 0], "max": [1, 1]},
+           "materials": [{"name": "air", "eos": {"type": "ideal-gas", "c_V": 718}}],
+           "initial_conditions": "REFERENCE", "boundaries": {"x": "periodic", "y": "periodic"},
+           "stop": {"steps": 5}}, open(sys.argv[2], "w"))
+PY
+expect 0 "upload an initial-conditions file" -- "${ctl[@]}" upload "$work/ic.hdf5"
+ref=$(cat "$work/out")
+[[ $ref == "upload:sha256:$(sha256sum "$work/ic.hdf5" | cut -d' ' -f1)" ]] && pass "it prints upload:sha256:<its sha256>" \
+  || fail "upload printed '$ref'"
+expect 0 "upload it again" -- "${ctl[@]}" upload "$work/ic.hdf5"
+[[ $(cat "$work/out") == "$ref" ]] && pass "the same reference again" || fail "a second upload printed $(cat "$work/out")"
+sed "s/REFERENCE/$ref/" "$work/ic.json" >"$work/ic-ref.json"
+expect 0 "submit --wait a spec naming the upload" -- "${ctl[@]}" submit "$work/ic-ref.json" --wait
+printf 'not hdf5\n' >"$work/not.hdf5"
+expect 1 "upload a file that is not HDF5" -- "${ctl[@]}" upload "$work/not.hdf5"
+contains err "400" "400 printed"
+expect 1 "upload a missing file" -- "${ctl[@]}" upload "$work/missing.hdf5"
 
 # --- usage and errors ----------------------------------------------------------------------------
 expect 2 "no command" -- "${ctl[@]}"

@@ -66,6 +66,11 @@ def upload():
     status, _, again = srv.json("POST", "/v1/files", data, {"Content-Type": "application/octet-stream"})
     check(status == 200 and again == up, "the same bytes again (application/octet-stream) -> 200, the same answer")
 
+    status, _, got = srv.json("GET", f"/v1/files/{sha}")
+    check(status == 200 and got == up, "GET /v1/files/<sha256> answers the upload")
+    for other in ["0" * 64, sha.upper(), "..%2F..%2Fdisphd.db", sha + ".hdf5"]:
+        status, _, p = srv.json("GET", f"/v1/files/{other}")
+        check(status == 404 and p["type"] == "/problems/not-found", f"GET /v1/files/{other[:20]}... -> 404")
     status, _, job = srv.json("POST", "/v1/jobs", ic_spec(up["id"]))
     check(status == 201, f"a spec referencing the upload is accepted ({status})")
     job = srv.wait_state(job["id"], ("successful", "failed"))
@@ -106,7 +111,7 @@ def refusals():
     conn.close()
     check(r.status == 413 and p["limit"]["name"] == "max_upload_bytes", "a chunked upload passing the limit -> 413")
     status, _, p = srv.json("POST", "/v1/files", b"GIF89a" + b"\0" * 600, HDF5)
-    check(status == 400 and p["type"] == "/problems/not-hdf5", "bytes without the HDF5 signature -> 400 not-hdf5")
+    check(status == 400 and p["type"] == "/problems/invalid-upload", "bytes without the HDF5 signature -> 400 invalid-upload")
     status, _, p = srv.json("POST", "/v1/files", ic_bytes(), {"Content-Type": "application/json"})
     check(status == 415 and p["type"] == "/problems/unsupported-media-type", "Content-Type application/json -> 415")
     status, _, p = srv.json("POST", "/v1/files", ic_bytes())

@@ -20,7 +20,7 @@ struct Request {
     std::string method = "GET";
     std::string target;                         // path and query as sent, e.g. "/v1/jobs?limit=5"
     std::map<std::string, std::string> headers;  // Authorization, Range, If-Range, Idempotency-Key, ...
-    std::string body;                           // sent with Content-Type application/json when not empty
+    std::string body;                           // sent with Content-Type application/json unless headers set one
 };
 
 struct Response {

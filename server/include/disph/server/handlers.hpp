@@ -48,6 +48,7 @@ Response retry_job(Context& ctx, const Request& req, const Params& p);
 Response delete_data(Context& ctx, const Request& req, const Params& p);   // a finished job's directory
 Response post_validate(Context& ctx, const Request& req, const Params& p);
 Response post_file(Context& ctx, const Request& req, const Params& p);   // an initial-conditions upload (uploads.hpp)
+Response get_file(Context& ctx, const Request& req, const Params& p);    // GET and HEAD /v1/files/{sha256}
 Response get_scenario_schema(Context& ctx, const Request& req, const Params& p);
 Response get_health(Context& ctx, const Request& req, const Params& p);
 Response get_metrics(Context& ctx, const Request& req, const Params& p);
