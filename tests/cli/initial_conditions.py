@@ -55,12 +55,19 @@ def fluid(out_dir, index=0):
         return {k: v[:] for k, v in f["PartType0"].items()}
 
 
+# The kernel support over the stored SmoothingLength: SWIFT's kernel_gamma of Wendland C2 in 2-D, GADGET-2's 1,
+# disph's 2 (the run's h is half the support).
+SUPPORT_OVER_H = {"swift": 1.897367, "gadget": 1.0, "disph": 2.0}
+
+
 def write_ic(path, state, *, datasets, material_ids=None, material_name="MaterialIDs", units=None, dtype="f8",
-             gadget=False):
-    """Writes the named datasets of state as an IC file; units: (U_M, U_L, U_t) in cgs of the stored values."""
+             gadget=False, convention="swift"):
+    """Writes the named datasets of state as an IC file; units: (U_M, U_L, U_t) in cgs of the stored values;
+    convention: what SmoothingLength means (SUPPORT_OVER_H)."""
     u_m, u_l, u_t = units or (1000.0, 100.0, 1.0)
     to_file = {  # SI value -> file value
-        "Coordinates": 100.0 / u_l, "SmoothingLength": 100.0 / u_l, "Velocities": 100.0 / u_l * u_t,
+        "Coordinates": 100.0 / u_l, "SmoothingLength": 100.0 / u_l * 2.0 / SUPPORT_OVER_H[convention],
+        "Velocities": 100.0 / u_l * u_t,
         "Masses": 1000.0 / u_m, "Density": 1000.0 / u_m * u_l**3 / 1e6,
         "InternalEnergy": 1e4 / (u_l / u_t) ** 2, "Temperature": 1.0, "ParticleIDs": 1,
     }
@@ -127,6 +134,8 @@ if status == 0:
     err_sum = np.max(np.abs(s["Density"] / lattice_sum - 1))
     print(f"     max |rho/(m sum W) - 1| = {err_sum:.2e}")
     check(err_sum < 1e-12, "the summed density is m sum W of the lattice, at the walls too")
+    check(np.allclose(s["SmoothingLength"], lattice["SmoothingLength"], rtol=1e-14, atol=0),
+          "SWIFT's SmoothingLength (support kernel_gamma h) becomes the run's h (support 2h)")
     # Against m/dV the sum is off by the kernel's sampling bias: +1.05 % for Wendland C2 at h = 1.3 dx on a
     # square lattice (the self term; Dehnen & Aly 2012). 1.5 % bounds it; a lattice whose rows at the walls
     # missed their images would be off by ~40 % there.
@@ -164,26 +173,31 @@ if status == 0:
     check(np.allclose(np.diff(np.unique(walls[:, 0])), SPACING / 2), "the wall columns are 12.5 m apart")
 
 # 3. The same particles in cgs (g, cm, s) with float32 values come back in SI.
-write_ic(WORK / "cgs.hdf5", lattice, datasets=SWIFT_FIELDS + ["Density"], material_ids=100, units=(1.0, 1.0, 1.0))
-status, err, out = run(ic_spec(WORK / "cgs.hdf5"), "cgs")
+write_ic(WORK / "cgs.hdf5", lattice, datasets=SWIFT_FIELDS + ["Density"], material_ids=100, units=(1.0, 1.0, 1.0),
+         convention="disph")
+status, err, out = run(ic_spec(WORK / "cgs.hdf5", smoothing_length="disph"), "cgs")
 check(status == 0, f"a file in cgs runs ({err.strip()[-300:]})")
 if status == 0:
     s = fluid(out)
     check(np.max(np.abs(s["Coordinates"] - lattice["Coordinates"])) < 1e-9 * 500, "positions converted from cm to m")
     check(np.max(np.abs(s["Density"] / rho_lattice - 1)) < 1e-12, "density converted from g/cm^3 to kg/m^3")
     check(np.max(np.abs(s["Masses"] / lattice["Masses"] - 1)) < 1e-12, "masses converted from g to kg")
+    check(np.max(np.abs(s["SmoothingLength"] / lattice["SmoothingLength"] - 1)) < 1e-12,
+          "smoothing lengths converted from cm to m (disph's convention: kept)")
     check(np.max(np.abs(s["Temperature"] / T_lattice - 1)) < 1e-9, "u converted from erg/g to J/kg (T round trip)")
 
 # 4. GADGET style: scalar BoxSize, no Dimension, no /Units (SI), float32, MaterialID, cubic 3-D would be usual;
 #    here the 2-D lattice with z = 0.
 write_ic(WORK / "gadget.hdf5", lattice, datasets=SWIFT_FIELDS + ["Density"], material_ids=100,
-         material_name="MaterialID", dtype="f4", gadget=True)
-status, err, out = run(ic_spec(WORK / "gadget.hdf5"), "gadget")
+         material_name="MaterialID", dtype="f4", gadget=True, convention="gadget")
+status, err, out = run(ic_spec(WORK / "gadget.hdf5", smoothing_length="gadget"), "gadget")
 check(status == 0, f"a GADGET-style file (MaterialID, scalar BoxSize, float32) runs ({err.strip()[-300:]})")
 if status == 0:
     s = fluid(out)
     check(np.max(np.abs(s["Density"] / rho_lattice - 1)) < 1e-6, "GADGET float32 density read (to float32 rounding)")
     check(np.max(np.abs(s["Temperature"] - T_lattice)) < 0.5, "GADGET temperature from u within 0.5 K")
+    check(np.max(np.abs(s["SmoothingLength"] / lattice["SmoothingLength"] - 1)) < 1e-6,
+          "GADGET's SmoothingLength (the support) becomes half of it")
 
 # 5. No MaterialIDs: an error when the spec has two materials, unless /initial_conditions/material names one.
 write_ic(WORK / "no-ids.hdf5", lattice, datasets=SWIFT_FIELDS)

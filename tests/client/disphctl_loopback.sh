@@ -163,7 +163,7 @@ with h5py.File(sys.argv[1], "w") as f:   # SWIFT layout, an ideal gas (material 
     p["Coordinates"] = np.column_stack([x.ravel(), y.ravel(), np.zeros(n * n)])
     p["Velocities"] = np.zeros((n * n, 3))
     p["Masses"] = np.full(n * n, dx * dx)
-    p["SmoothingLength"] = np.full(n * n, 1.3 * dx)
+    p["SmoothingLength"] = np.full(n * n, 2 * 1.3 * dx / 1.897367)   # SWIFT's h (support 1.897 h in 2-D)
     p["InternalEnergy"] = np.full(n * n, 718 * 300.0)
     p["ParticleIDs"] = np.arange(n * n, dtype="u8")
     p["MaterialIDs"] = np.zeros(n * n, dtype="i4")

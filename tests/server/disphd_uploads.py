@@ -36,7 +36,7 @@ def ic_bytes(n=N):
         p["Coordinates"] = coords
         p["Velocities"] = np.zeros_like(coords)
         p["Masses"] = np.full(n * n, 1.0 * DX * DX)        # density 1 kg/m^3
-        p["SmoothingLength"] = np.full(n * n, 1.3 * DX)
+        p["SmoothingLength"] = np.full(n * n, 2 * 1.3 * DX / 1.897367)   # SWIFT's h: h = 1.3 dx in the run
         p["InternalEnergy"] = np.full(n * n, C_V * T0)
         p["ParticleIDs"] = np.arange(n * n, dtype="u8")
         p["MaterialIDs"] = np.zeros(n * n, dtype="i4")

@@ -28,6 +28,10 @@ inline constexpr NameTable<NumericsSpec::PressureForce, 3> pressure_force_names{
     {{NumericsSpec::PressureForce::automatic, "auto"},
      {NumericsSpec::PressureForce::absolute, "absolute"},
      {NumericsSpec::PressureForce::relative, "relative"}}};
+inline constexpr NameTable<InitialConditionsSpec::SmoothingLength, 3> ic_smoothing_length_names{
+    {{InitialConditionsSpec::SmoothingLength::disph, "disph"},
+     {InitialConditionsSpec::SmoothingLength::swift, "swift"},
+     {InitialConditionsSpec::SmoothingLength::gadget, "gadget"}}};
 inline constexpr NameTable<PhysicsSpec::ViscousStress, 2> viscous_stress_names{
     {{PhysicsSpec::ViscousStress::laplacian, "laplacian"}, {PhysicsSpec::ViscousStress::full, "full"}}};
 inline constexpr NameTable<RegionSpec::Lattice, 4> lattice_names{{{RegionSpec::Lattice::cubic, "cubic"},

@@ -90,7 +90,7 @@ json numerics(const NumericsSpec& n) {
 }
 
 json initial_conditions(const InitialConditionsSpec& ic) {
-    json j = {{"file", ic.file}};
+    json j = {{"file", ic.file}, {"smoothing_length", name_of(ic_smoothing_length_names, ic.smoothing_length)}};
     if (!ic.material_ids.empty()) {
         j["material_ids"] = json::object();
         for (const auto& [id, name] : ic.material_ids) j["material_ids"][std::to_string(id)] = name;

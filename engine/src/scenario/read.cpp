@@ -106,6 +106,7 @@ InitialConditionsSpec read_initial_conditions(const json& j) {
         for (const auto& [id, name] : it->items()) ic.material_ids[std::stoll(id)] = name.get<std::string>();
     if (j.contains("material")) ic.material = j.at("material").get<std::string>();
     if (j.contains("wall_spacing")) ic.wall_spacing = j.at("wall_spacing").get<double>();
+    read_enum(j, "smoothing_length", ic_smoothing_length_names, ic.smoothing_length);
     return ic;
 }
 

@@ -58,6 +58,21 @@ void assign_materials(const Scenario& sc, const Source& src, Particles<Dim>& p) 
     }
 }
 
+// The file's kernel support over its SmoothingLength; disph's h is half the support.
+double support_over_h(const InitialConditionsSpec& ic, kernels::KernelType kernel, int dim) {
+    using SL = InitialConditionsSpec::SmoothingLength;
+    if (ic.smoothing_length == SL::disph) return 2.0;
+    if (ic.smoothing_length == SL::gadget) return 1.0;
+    // SWIFT's kernel_gamma (src/kernel_hydro.h) for 2-D and 3-D.
+    switch (kernel) {
+        case kernels::KernelType::cubic_spline: return dim == 2 ? 1.778002 : 1.825742;
+        case kernels::KernelType::wendland_c2: return dim == 2 ? 1.897367 : 1.936492;
+        case kernels::KernelType::wendland_c4: return dim == 2 ? 2.171239 : 2.207940;
+        case kernels::KernelType::wendland_c6: return dim == 2 ? 2.415230 : 2.449490;
+    }
+    throw std::logic_error("support_over_h: unknown kernel");
+}
+
 template <int Dim>
 void assign_temperatures(const Scenario& sc, const Source& src, Particles<Dim>& p) {
     if (src.has(io::fields::temperature.name)) return;
@@ -91,6 +106,8 @@ Particles<Dim> read_initial_conditions(const Scenario& sc) {
     p.resize(p.n_fluid);  // walls come from the scenario
     if (info.written_by_disph) return p;
     const Source src{file, info.fluid_datasets};
+    const double h_scale = 0.5 * support_over_h(*sc.initial_conditions, sc.numerics.kernel, Dim);
+    for (std::size_t i = 0; i < p.n_fluid; ++i) p.h[i] *= h_scale;
     assign_materials(sc, src, p);
     if (!src.has(io::fields::density.name)) p.rho = summed_density(sc, p);
     assign_temperatures(sc, src, p);

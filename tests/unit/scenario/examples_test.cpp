@@ -108,8 +108,9 @@ TEST_CASE("Examples: initial conditions given as a file name normalise to the ob
     spec.erase("regions");
     spec["initial_conditions"] = "ic.hdf5";
     const Scenario s = parse_scenario(spec);
-    CHECK(s.normalised.at("initial_conditions") == nlohmann::json{{"file", "ic.hdf5"}});
-    spec["initial_conditions"] = {{"file", "ic.hdf5"}, {"material_ids", {{"100", "gas"}}}, {"wall_spacing", 0.1}};
+    CHECK(s.normalised.at("initial_conditions") == nlohmann::json{{"file", "ic.hdf5"}, {"smoothing_length", "swift"}});
+    spec["initial_conditions"] = {{"file", "ic.hdf5"}, {"material_ids", {{"100", "gas"}}}, {"wall_spacing", 0.1},
+                                  {"smoothing_length", "gadget"}};
     const Scenario full = parse_scenario(spec);
     CHECK(full.normalised.at("initial_conditions") == spec.at("initial_conditions"));
     CHECK(parse_scenario(full.normalised).normalised == full.normalised);

@@ -159,6 +159,9 @@ struct InitialConditionsSpec {
     std::optional<std::string> material;   // every particle's material when the file has no MaterialIDs
     std::optional<int> material_index_of_all;  // its index (check_semantics)
     std::optional<double> wall_spacing;    // spacing of the wall lattice around the particles [m]
+    // What the file's SmoothingLength h means: disph's (support 2h), SWIFT's (support kernel_gamma h, the gamma of
+    // SWIFT's kernel_hydro.h for /numerics/kernel) or GADGET-2's (support h). Ignored for a disph snapshot.
+    enum class SmoothingLength { disph, swift, gadget } smoothing_length = SmoothingLength::swift;
 };
 
 struct Scenario {

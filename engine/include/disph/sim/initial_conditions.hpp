@@ -1,5 +1,6 @@
 // The fluid particles of /initial_conditions (docs/initial-conditions.md). A disph snapshot comes back as it was
-// written. SWIFT/GADGET initial conditions are completed from the spec: MaterialIDs mapped to the spec's materials
+// written. SWIFT/GADGET initial conditions are completed from the spec: SmoothingLength turned into disph's h (half
+// the kernel support) by /initial_conditions/smoothing_length, MaterialIDs mapped to the spec's materials
 // (swift_materials.hpp; without MaterialIDs every particle is /initial_conditions/material, or the one material),
 // Density summed with the kernel where the file has none (summed_density.hpp), and Temperature, where the file has
 // none, the T at which the material's EOS gives the particle's InternalEnergy at its density.
