@@ -223,9 +223,13 @@ void JobRunner::run_claimed(Store& store, const ClaimedJob& job) {
     fs::create_directories(dir);
     JobLog log(dir / "job.log");
     Scenario sc;
+    std::string ic_reference;  // "upload:sha256:..." of the initial conditions; their path stays out of messages
     try {
         sc = parse_scenario(nlohmann::json::parse(job.spec));
-        if (sc.initial_conditions) sc.initial_conditions->file = resolve_upload(config_, sc.initial_conditions->file);
+        if (sc.initial_conditions) {
+            ic_reference = sc.initial_conditions->file;
+            sc.initial_conditions->file = resolve_upload(config_, ic_reference);
+        }
     } catch (const std::exception& e) {
         log.line(std::string("invalid spec: ") + e.what());
         store.finish(job.id, "failed", "invalid-spec", e.what());
@@ -301,8 +305,13 @@ void JobRunner::run_claimed(Store& store, const ClaimedJob& job) {
         store.finish(job.id, "failed", "io-error", e.what());
         return;
     } catch (const SpecError& e) {  // the initial conditions do not fit the spec
-        log.line(std::string("invalid spec: ") + e.what());
-        store.finish(job.id, "failed", "invalid-spec", e.what());
+        std::string message = e.what();
+        const std::string path = sc.initial_conditions ? sc.initial_conditions->file : std::string();
+        for (auto at = message.find(path); !path.empty() && at != std::string::npos;
+             at = message.find(path, at + ic_reference.size()))
+            message.replace(at, path.size(), ic_reference);
+        log.line("invalid spec: " + message);
+        store.finish(job.id, "failed", "invalid-spec", message);
         return;
     } catch (const std::exception& e) {
         log.line(std::string("error: ") + e.what());

@@ -21,7 +21,7 @@ N, DX, C_V, T0 = 10, 0.1, 718.0, 300.0
 HDF5 = {"Content-Type": "application/x-hdf5"}
 
 
-def ic_bytes(n=N):
+def ic_bytes(n=N, material_id=0):
     """A periodic n x n lattice of gas at rest in [0, n DX]^2 as SWIFT initial conditions, in memory."""
     g = (np.arange(n) + 0.5) * DX
     x, y = np.meshgrid(g, g)
@@ -39,7 +39,7 @@ def ic_bytes(n=N):
         p["SmoothingLength"] = np.full(n * n, 2 * 1.3 * DX / 1.897367)   # SWIFT's h: h = 1.3 dx in the run
         p["InternalEnergy"] = np.full(n * n, C_V * T0)
         p["ParticleIDs"] = np.arange(n * n, dtype="u8")
-        p["MaterialIDs"] = np.zeros(n * n, dtype="i4")
+        p["MaterialIDs"] = np.full(n * n, material_id, dtype="i4")
     return buf.getvalue()
 
 
@@ -88,6 +88,14 @@ def upload():
           and srv.data.encode() not in (spec_json if isinstance(spec_json, bytes) else spec_json.encode()),
           "the snapshot's spec names the upload by its reference, not by a server path")
 
+    # What the file holds is read when the job starts: an id the spec cannot map fails the job, its message names
+    # the dataset and the id, and the upload by its reference, not by its server path.
+    status, _, odd = srv.json("POST", "/v1/files", ic_bytes(material_id=401), HDF5)
+    status, _, job = srv.json("POST", "/v1/jobs", ic_spec(odd["id"]))
+    job = srv.wait_state(job["id"], ("successful", "failed"))
+    check(job["state"] == "failed" and job["reason"] == "invalid-spec" and "material id 401" in job["message"]
+          and odd["id"] + ":/PartType0/MaterialIDs" in job["message"] and srv.data not in job["message"],
+          f"a file id the spec cannot map fails the job as invalid-spec, naming the upload ({job['message'][:120]})")
     status, _, v = srv.json("POST", "/v1/validate", ic_spec(up["id"]))
     check(status == 200 and v["scenario"]["initial_conditions"]["file"] == up["id"], "POST /v1/validate takes it too")
     check(srv.stop() == 0, "SIGTERM -> exit 0")

@@ -60,6 +60,6 @@ TEST_CASE("summed density: at a free surface the sum falls short of the bulk", "
     const auto rho = summed_density(square({{"x", "periodic"}, {"y", {{"lower", wall}, {"upper", {{"type", "free-surface"}}}}}}),
                                     lattice());
     const double bottom = rho[0], top = rho[n - 1];   // particles (0, 0) and (0, n - 1)
-    CHECK(top < 0.85 * bottom);   // about 80 %: a third of its kernel lies above the surface
+    CHECK(top < 0.85 * bottom);   // about 80 %: no particle in the part of its kernel above
     CHECK(rho[n / 2] == Approx(bottom).epsilon(1e-13));  // deep inside: the bulk
 }
