@@ -232,6 +232,13 @@ status, err, _ = run(ic_spec(WORK / "no-u.hdf5"), "no-u")
 check(status == 2 and "no-u.hdf5:/PartType0/InternalEnergy: missing required dataset" in err,
       f"missing InternalEnergy (and Temperature) is a clear error ({err.strip()})")
 
+# A zero mass is named with its particle.
+massless = dict(lattice, Masses=np.where(np.arange(len(lattice["Masses"])) == 3, 0.0, lattice["Masses"]))
+write_ic(WORK / "massless.hdf5", massless, datasets=SWIFT_FIELDS, material_ids=100)
+status, err, _ = run(ic_spec(WORK / "massless.hdf5"), "massless")
+check(status == 2 and "PartType0/Masses: particle 3 (ParticleID" in err and "expected a positive number" in err,
+      f"a zero mass is a clear error ({err.strip()})")
+
 # 8. An InternalEnergy no temperature gives (below the cold curve) names the particle.
 cold = dict(lattice, InternalEnergy=lattice["InternalEnergy"] - 1e8)
 write_ic(WORK / "cold.hdf5", cold, datasets=SWIFT_FIELDS + ["Density"], material_ids=100)

@@ -227,8 +227,7 @@ void read_particle_group(hid_t group, const std::string& group_where, Particles<
             if (factor != 1.0)  // a disph file's SI values (NaN payloads too) are kept bit for bit
                 for (double& value : buffer) value *= factor;
             for (std::size_t i = 0; i < rows; ++i) {
-                for (int k = 0; k < Dim; ++k)
-                    member[begin + i][k] = buffer[i * cols + static_cast<std::size_t>(k)];
+                for (int k = 0; k < Dim; ++k) member[begin + i][k] = buffer[i * cols + static_cast<std::size_t>(k)];
                 for (std::size_t k = Dim; k < cols; ++k)
                     if (buffer[i * cols + k] != 0.0)
                         throw std::runtime_error(where + ": row " + std::to_string(i) +

@@ -8,7 +8,9 @@
 #include "disph/sim/swift_materials.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -55,6 +57,21 @@ void assign_materials(const Scenario& sc, const Source& src, Particles<Dim>& p) 
             }
         }
         p.material[i] = it->second;
+    }
+}
+
+// Masses, smoothing lengths and a given density must be positive: a zero would divide the density or the kernel.
+template <int Dim>
+void check_positive(const Source& src, const Particles<Dim>& p) {
+    for (const auto& [field, values] : {std::pair{io::fields::masses, &p.m}, std::pair{io::fields::smoothing_length, &p.h},
+                                        std::pair{io::fields::density, &p.rho}}) {
+        if (!src.has(field.name)) continue;
+        for (std::size_t i = 0; i < p.n_fluid; ++i)
+            if (const double v = (*values)[i]; !(v > 0.0) || !std::isfinite(v)) {
+                std::ostringstream os;
+                os << src.where(field.name) << ": " << particle(p, i) << " has " << v << ", expected a positive number";
+                throw SpecError(pointer, os.str());
+            }
     }
 }
 
@@ -106,6 +123,7 @@ Particles<Dim> read_initial_conditions(const Scenario& sc) {
     p.resize(p.n_fluid);  // walls come from the scenario
     if (info.written_by_disph) return p;
     const Source src{file, info.fluid_datasets};
+    check_positive(src, p);
     const double h_scale = 0.5 * support_over_h(*sc.initial_conditions, sc.numerics.kernel, Dim);
     for (std::size_t i = 0; i < p.n_fluid; ++i) p.h[i] *= h_scale;
     assign_materials(sc, src, p);
