@@ -61,9 +61,9 @@ SUPPORT_OVER_H = {"swift": 1.897367, "gadget": 1.0, "disph": 2.0}
 
 
 def write_ic(path, state, *, datasets, material_ids=None, material_name="MaterialIDs", units=None, dtype="f8",
-             gadget=False, convention="swift"):
+             gadget=False, convention="swift", mass_table=False):
     """Writes the named datasets of state as an IC file; units: (U_M, U_L, U_t) in cgs of the stored values;
-    convention: what SmoothingLength means (SUPPORT_OVER_H)."""
+    convention: what SmoothingLength means (SUPPORT_OVER_H); mass_table: the (equal) masses in /Header MassTable[0]."""
     u_m, u_l, u_t = units or (1000.0, 100.0, 1.0)
     to_file = {  # SI value -> file value
         "Coordinates": 100.0 / u_l, "SmoothingLength": 100.0 / u_l * 2.0 / SUPPORT_OVER_H[convention],
@@ -77,7 +77,7 @@ def write_ic(path, state, *, datasets, material_ids=None, material_name="Materia
         if gadget:  # GADGET: one BoxSize for a cube, no Dimension, a MassTable
             h.attrs["BoxSize"] = 500.0 * to_file["Coordinates"]
             h.attrs["NumPart_ThisFile"] = np.array([n, 0, 0, 0, 0, 0], dtype="u4")
-            h.attrs["MassTable"] = np.zeros(6)
+            h.attrs["MassTable"] = np.array([state["Masses"][0] * to_file["Masses"] if mass_table else 0, 0, 0, 0, 0, 0])
         else:
             h.attrs["BoxSize"] = np.array([500.0, 500.0, 500.0]) * to_file["Coordinates"]
             h.attrs["NumPart_ThisFile"] = np.array([n, 0, 0, 0, 0, 0], dtype="i8")
@@ -198,6 +198,34 @@ if status == 0:
     check(np.max(np.abs(s["Temperature"] - T_lattice)) < 0.5, "GADGET temperature from u within 0.5 K")
     check(np.max(np.abs(s["SmoothingLength"] / lattice["SmoothingLength"] - 1)) < 1e-6,
           "GADGET's SmoothingLength (the support) becomes half of it")
+
+# 4b. GADGET's usual case, 3-D: an 8^3 cubic lattice, float32, the masses in MassTable, no Density (summed).
+BASE_3D = copy.deepcopy(BASE)
+BASE_3D.update(name="ic-lattice-3d", dimension=3, domain={"min": [0, 0, 0], "max": [200, 200, 200]},
+               boundaries={"x": "periodic", "y": "periodic", "z": "periodic"})
+BASE_3D["regions"][0]["shape"] = {"type": "box", "min": [0, 0, 0], "max": [200, 200, 200]}
+status, err, out = run(BASE_3D, "lattice-3d")
+check(status == 0, f"the 3-D lattice run succeeds ({err.strip()[-200:]})")
+lattice3 = fluid(out)
+write_ic(WORK / "gadget-3d.hdf5", lattice3, datasets=[f for f in SWIFT_FIELDS if f != "Masses"], material_ids=100,
+         material_name="MaterialID", dtype="f4", gadget=True, convention="gadget", mass_table=True)
+spec3 = copy.deepcopy(BASE_3D)
+del spec3["regions"]
+spec3["initial_conditions"] = {"file": str(WORK / "gadget-3d.hdf5"), "smoothing_length": "gadget"}
+status, err, out = run(spec3, "gadget-3d")
+check(status == 0, f"a 3-D GADGET file (MassTable, float32, no Density) runs ({err.strip()[-300:]})")
+if status == 0:
+    s = fluid(out)
+    # m sum W of the periodic cubic lattice with Wendland C2 in 3-D (W = 21/(2 pi H^3) (1 - q)^4 (1 + 4q)). The
+    # float32 lengths are exact here (multiples of 12.5 m), the MassTable is f64; 1e-6 leaves room for float32 all the same.
+    m, H = lattice3["Masses"][0], 2 * lattice3["SmoothingLength"][0]
+    k = np.arange(-4, 5) * SPACING
+    r = np.sqrt(sum(a**2 for a in np.meshgrid(k, k, k))).ravel() / H
+    lattice_sum = m * np.sum(21 / (2 * np.pi * H**3) * np.where(r < 1, (1 - r) ** 4 * (1 + 4 * r), 0.0))
+    err3 = np.max(np.abs(s["Density"] / lattice_sum - 1))
+    print(f"     3-D: max |rho/(m sum W) - 1| = {err3:.2e}, against m/dV {np.max(np.abs(s['Density'] / lattice3['Density'] - 1)):.2e}")
+    check(err3 < 1e-6, "the 3-D summed density is m sum W of the lattice (MassTable mass)")
+    check(np.max(np.abs(s["InternalEnergy"] / lattice3["InternalEnergy"] - 1)) < 1e-6, "u(rho, T(rho, u)) is the file's u")
 
 # 5. No MaterialIDs: an error when the spec has two materials, unless /initial_conditions/material names one.
 write_ic(WORK / "no-ids.hdf5", lattice, datasets=SWIFT_FIELDS)
