@@ -129,6 +129,13 @@ def refusals():
     status, _, up = srv.json("POST", "/v1/files", small, HDF5)
     check(status == 201, f"a {len(small)}-byte file under the limit is stored")
 
+    walled = ic_spec(up["id"])
+    walled["boundaries"]["y"] = {"lower": {"type": "wall"}, "upper": {"type": "wall"}}
+    walled["initial_conditions"]["wall_spacing"] = 1e-7
+    status, _, p = srv.json("POST", "/v1/jobs", walled)
+    check(status == 422 and p["type"] == "/problems/limit-exceeded" and p["errors"][0]["pointer"] == "/domain",
+          "walls around the upload at a wall_spacing of 1e-7 m -> 422 limit-exceeded before anything is read")
+
     unknown = "upload:sha256:" + "0" * 64
     status, _, p = srv.json("POST", "/v1/jobs", ic_spec(unknown))
     check(status == 422 and p["type"] == "/problems/unknown-upload"

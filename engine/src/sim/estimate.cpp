@@ -172,7 +172,8 @@ double fluid_bound(const Scenario& sc) {
 // case the visits stand for both (the caller refuses such a scene on the visits).
 std::pair<double, double> wall_size(const Scenario& sc) {
     constexpr double count_limit = 1e8;
-    if (sc.regions.empty()) return {0.0, 0.0};
+    // Particles from a file: the walls are known before it is read only when the spec gives their spacing.
+    if (sc.regions.empty() && !(sc.initial_conditions && sc.initial_conditions->wall_spacing)) return {0.0, 0.0};
     const WallLattice w = wall_lattice(sc);
     const double visited = wall_points_visited(sc, w);
     return {visited, visited > count_limit ? visited : wall_point_count(sc, w)};

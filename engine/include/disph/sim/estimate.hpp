@@ -58,8 +58,9 @@ const nlohmann::json& cost_model();
 // sphere also by its grown volume; overlaps counted twice), the wall particles that build_walls
 // places, the lattice points it visits to find them (the domain's lattice extended by the wall layers:
 // its work, which a tall empty domain makes far larger than the walls), and the cost model's memory with
-// the neighbours a lattice has within the list radius 2 (1 + skin) h. Regions only (a spec with
-// initial_conditions gives zeros).
+// the neighbours a lattice has within the list radius 2 (1 + skin) h. Regions only: a spec with
+// initial_conditions gives no fluid, and walls only when it gives /initial_conditions/wall_spacing (their layers
+// then as deep as h_factor times that spacing needs).
 struct SizeBound {
     double fluid = 0.0, wall = 0.0;
     double wall_lattice = 0.0;
