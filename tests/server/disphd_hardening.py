@@ -499,6 +499,8 @@ def permissions():
     srv = Server(data, preexec_fn=lambda: os.umask(0o022))
     _, _, job = srv.json("POST", "/v1/jobs", tiny_spec(steps=5))
     srv.wait_state(job["id"], ("successful",))
+    status, _, _ = srv.json("POST", "/v1/files", b"\x89HDF\r\n\x1a\n" + bytes(64), {"Content-Type": "application/x-hdf5"})
+    check(status == 201, "an upload is stored (DATA/uploads)")
     check(srv.stop() == 0, "SIGTERM -> exit 0")
     subprocess.run([DISPHD, "token", "add", "--data", data], capture_output=True, check=True, preexec_fn=lambda: os.umask(0))
     loose = []
