@@ -29,8 +29,13 @@ Particles<Dim> with_wall_images(const Scenario& sc, const Box<Dim>& box, const P
         std::array<bool, Dim> near{};
         for (int k = 0; k < Dim; ++k) {
             const auto& b = sc.boundaries[static_cast<std::size_t>(k)];
-            if (b.lower.type == SideSpec::Type::wall && p.x[i][k] - box.lo[k] < reach) face[k] = box.lo[k], near[k] = true;
-            else if (b.upper.type == SideSpec::Type::wall && box.hi[k] - p.x[i][k] < reach) face[k] = box.hi[k], near[k] = true;
+            const double below = p.x[i][k] - box.lo[k], above = box.hi[k] - p.x[i][k];
+            const bool lower = b.lower.type == SideSpec::Type::wall && below < reach;
+            const bool upper = b.upper.type == SideSpec::Type::wall && above < reach;
+            if (lower || upper) {
+                near[k] = true;
+                face[k] = lower && (!upper || below <= above) ? box.lo[k] : box.hi[k];
+            }
         }
         for (unsigned set = 1; set < (1u << Dim); ++set) {
             bool usable = true;
