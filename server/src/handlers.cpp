@@ -7,6 +7,7 @@
 #include "disph/server/http_range.hpp"
 #include "disph/server/problem.hpp"
 #include "disph/server/submission.hpp"
+#include "disph/server/uploads.hpp"
 #include "disph/sim/estimate.hpp"
 #include "disph/version.hpp"
 
@@ -176,7 +177,7 @@ Response post_job(Context& ctx, const Request& req, const Params&) {
             return bad_request("Idempotency-Key must be 1 to 128 printable ASCII characters");
         key = *k;
     }
-    auto checked = check_submission(req, ctx.config.limits, ctx.config.threads_per_job);
+    auto checked = check_submission(req, ctx.config);
     if (auto* p = std::get_if<Problem>(&checked)) return to_response(*p);
     const auto& spec = std::get<CheckedSpec>(checked);
     NewJob job;
@@ -406,8 +407,38 @@ Response get_diagnostics(Context& ctx, const Request& req, const Params& p) {
     return json_response(200, diagnostics_json(csv));
 }
 
+namespace {
+
+nlohmann::json upload_json(const std::string& sha256, std::uint64_t size) {
+    const std::string reference = upload_reference(sha256);
+    return {{"id", reference}, {"sha256", sha256}, {"size", size}, {"initial_conditions", reference}};
+}
+
+}  // namespace
+
+Response post_file(Context& ctx, const Request& req, const Params&) {
+    if (const std::string media = req.media_type(); media != "application/x-hdf5" && media != "application/octet-stream")
+        return to_response(problem(415, "unsupported-media-type", "Unsupported media type",
+                                   "upload an HDF5 file with Content-Type: application/x-hdf5"));
+    if (!looks_like_hdf5(req.body))
+        return to_response(problem(400, "invalid-upload", "Not an HDF5 file",
+                                   "the body does not begin with the HDF5 signature (\\211HDF\\r\\n\\032\\n)"));
+    const StoredUpload stored = store_upload(ctx.config, req.body);
+    Response r = json_response(stored.created ? 201 : 200, upload_json(stored.sha256, req.body.size()));
+    r.set("Location", "/v1/files/" + stored.sha256);
+    return r;
+}
+
+Response get_file(Context& ctx, const Request&, const Params& p) {
+    const auto sha = parse_upload_reference(upload_reference(p.at(0)));
+    std::error_code ec;
+    const std::uint64_t size = sha ? fs::file_size(upload_path(ctx.config, *sha), ec) : 0;
+    if (!sha || ec) return not_found("no upload '" + p.at(0).substr(0, 64) + "' (uploads are named by their sha256)");
+    return json_response(200, upload_json(*sha, size));
+}
+
 Response post_validate(Context& ctx, const Request& req, const Params&) {
-    auto checked = check_submission(req, ctx.config.limits, ctx.config.threads_per_job);
+    auto checked = check_submission(req, ctx.config);
     if (auto* p = std::get_if<Problem>(&checked)) return to_response(*p);
     const auto& spec = std::get<CheckedSpec>(checked);
     const Estimate& e = spec.estimate;
