@@ -66,6 +66,11 @@ void apply_config(Config& c, const nlohmann::json& j) {
         take(*r, "finished_days", c.retention.finished_days);
         take(*r, "check_seconds", c.retention.check_seconds);
     }
+    if (const auto p = j.find("previews"); p != j.end()) {
+        if (p->contains("python")) c.previews.python = p->at("python").get<std::string>();
+        take(*p, "timeout_seconds", c.previews.timeout_seconds);
+        take(*p, "max_concurrent", c.previews.max_concurrent);
+    }
     if (const auto t = j.find("tokens"); t != j.end())
         for (const auto& e : *t)
             c.tokens.push_back({e.at("name").get<std::string>(), e.at("sha256").get<std::string>(),

@@ -2,9 +2,10 @@
 
 #include "disph/scenario/scenario.hpp"
 #include "disph/server/crypto.hpp"
+#include "disph/server/file_response.hpp"
 #include "disph/server/health.hpp"
 #include "disph/server/job_data.hpp"
-#include "disph/server/http_range.hpp"
+#include "disph/server/preview.hpp"
 #include "disph/server/problem.hpp"
 #include "disph/server/submission.hpp"
 #include "disph/sim/estimate.hpp"
@@ -50,15 +51,6 @@ std::string complete_lines(const std::string& text) {
     return last == std::string::npos ? std::string() : text.substr(0, last + 1);
 }
 
-// A strong ETag: the sha256 in quotes (appended piece by piece: GCC 12 warns, -Wrestrict, a false positive, on
-// "\"" + sha + "\"" here).
-std::string strong_etag(const std::string& sha256) {
-    std::string etag = "\"";
-    etag += sha256;
-    etag += '"';
-    return etag;
-}
-
 // The job's files besides its snapshots, listed under "files" and downloaded like the .xmf sidecars.
 struct RecordFile {
     std::string_view name, content_type;
@@ -86,37 +78,28 @@ bool accepts_csv(const Request& req) {
     return accept && accept->find("text/csv") != std::string::npos;
 }
 
-// Serves bytes [offset, offset+length) of a representation with Range / If-Range / ETag.
-Response ranged(const Request& req, std::uint64_t size, const std::string& etag, const std::string& content_type,
-                const std::function<void(Response&, std::uint64_t, std::uint64_t)>& fill) {
-    Response r;
-    r.head = req.method == "HEAD";
-    r.set("Accept-Ranges", "bytes");
-    r.set("ETag", etag);
-    if (const std::string* inm = req.header("if-none-match"); inm && if_none_match_matches(*inm, etag)) {
-        r.status = 304;
-        return r;
-    }
-    RangeRequest range;
-    if (const std::string* h = req.header("range")) {
-        const std::string* if_range = req.header("if-range");
-        if (!if_range || if_range_matches(*if_range, etag)) range = parse_range(*h, size);
-    }
-    if (range.kind == RangeRequest::Kind::unsatisfiable) {
-        Problem p = problem(416, "range-not-satisfiable", "Range not satisfiable",
-                            "the file has " + std::to_string(size) + " bytes");
-        p.headers = {{"Content-Range", "bytes */" + std::to_string(size)}, {"Accept-Ranges", "bytes"}, {"ETag", etag}};
-        return to_response(p);
-    }
-    r.set("Content-Type", content_type);
-    if (range.kind == RangeRequest::Kind::partial) {
-        r.status = 206;
-        r.set("Content-Range", content_range(range.range, size));
-        fill(r, range.range.first, range.range.length());
-    } else {
-        fill(r, 0, size);
-    }
-    return r;
+// snapshot_NNNN.hdf5 of a preview's name "N.png" (N: 1 to 9 digits), or nullopt.
+std::optional<std::string> snapshot_of_preview(const std::string& file) {
+    const std::size_t digits = file.find_first_not_of("0123456789");
+    if (digits == 0 || digits == std::string::npos || digits > 9 || file.substr(digits) != ".png") return std::nullopt;
+    std::string number = std::to_string(std::stoul(file.substr(0, digits)));
+    if (number.size() < 4) number.insert(0, 4 - number.size(), '0');
+    return "snapshot_" + number + ".hdf5";
+}
+
+// The preview URL of a snapshot: N.png, N its number without leading zeros.
+std::string preview_name(const std::string& snapshot_name) {
+    const std::string_view prefix = "snapshot_";
+    return std::to_string(std::stoul(snapshot_name.substr(prefix.size()))) + ".png";
+}
+
+// A snapshot the store recorded whose file is complete, or nullopt.
+std::optional<SnapshotRecord> complete_snapshot(Context& ctx, const std::string& id, const fs::path& dir,
+                                                const std::string& name) {
+    auto s = ctx.store.snapshot(id, name);
+    std::error_code ec;
+    if (!s || fs::file_size(dir / name, ec) != s->size || ec) return std::nullopt;
+    return s;
 }
 
 }  // namespace
@@ -164,7 +147,8 @@ nlohmann::json job_json(const JobRecord& j) {
         {"data_deleted", opt(j.data_deleted)},
         {"message", j.message},
         {"links",
-         {{"self", self}, {"snapshots", self + "/snapshots"}, {"log", self + "/log"}, {"diagnostics", self + "/diagnostics"}}},
+         {{"self", self}, {"spec", self + "/spec"}, {"snapshots", self + "/snapshots"}, {"log", self + "/log"},
+          {"diagnostics", self + "/diagnostics"}}},
     };
 }
 
@@ -241,15 +225,25 @@ Response list_jobs(Context& ctx, const Request& req, const Params&) {
     const JobPage page = ctx.store.list(state, limit, before, req.admin ? std::nullopt : req.caller);
     nlohmann::json jobs = nlohmann::json::array();
     for (const auto& j : page.jobs) jobs.push_back(job_json(j));
-    return json_response(200, {{"jobs", jobs},
-                               {"next_cursor", page.next_before ? nlohmann::json("c" + std::to_string(*page.next_before))
-                                                                 : nlohmann::json(nullptr)}});
+    nlohmann::json next_cursor = nullptr;
+    if (page.next_before) {  // appended piece by piece: GCC 12 warns, -Wrestrict, a false positive, on "c" + ...
+        std::string c = "c";
+        c += std::to_string(*page.next_before);
+        next_cursor = c;
+    }
+    return json_response(200, {{"jobs", jobs}, {"next_cursor", next_cursor}});
 }
 
 Response get_job(Context& ctx, const Request& req, const Params& p) {
     auto j = find_job(ctx, req, p.at(0));
     if (auto* r = std::get_if<Response>(&j)) return *r;
     return json_response(200, job_json(std::get<JobRecord>(j)));
+}
+
+Response get_spec(Context& ctx, const Request& req, const Params& p) {
+    auto j = find_job(ctx, req, p.at(0));
+    if (auto* r = std::get_if<Response>(&j)) return *r;
+    return json_response(200, nlohmann::json::parse(std::get<JobRecord>(j).spec));
 }
 
 Response delete_job(Context& ctx, const Request& req, const Params& p) {
@@ -303,11 +297,12 @@ Response list_snapshots(Context& ctx, const Request& req, const Params& p) {
     auto j = find_job(ctx, req, p.at(0));
     if (auto* r = std::get_if<Response>(&j)) return *r;
     const std::string base = "/v1/jobs/" + p.at(0) + "/snapshots/";
+    const std::string previews = "/v1/jobs/" + p.at(0) + "/previews/";
     nlohmann::json list = nlohmann::json::array();
     for (const auto& s : ctx.store.snapshots(p.at(0))) {
         const std::string stem = s.name.substr(0, s.name.size() - 5);
         list.push_back({{"name", s.name}, {"size", s.size}, {"sha256", s.sha256}, {"time", s.time}, {"step", s.step},
-                        {"href", base + s.name}, {"xmf", base + stem + ".xmf"}});
+                        {"href", base + s.name}, {"xmf", base + stem + ".xmf"}, {"preview", previews + preview_name(s.name)}});
     }
     nlohmann::json files = nlohmann::json::array();
     const fs::path dir = job_dir(ctx.config, p.at(0));
@@ -330,14 +325,9 @@ Response get_snapshot_file(Context& ctx, const Request& req, const Params& p) {
     const fs::path dir = job_dir(ctx.config, p.at(0));
     const bool hdf5 = name.size() > 5 && name.compare(name.size() - 5, 5, ".hdf5") == 0;
     if (hdf5) {
-        const auto s = ctx.store.snapshot(p.at(0), name);
-        std::error_code ec;
-        const fs::path file = dir / name;
-        if (!s || fs::file_size(file, ec) != s->size || ec) return not_found("no snapshot '" + name + "' recorded for this job");
-        Response r = ranged(req, s->size, strong_etag(s->sha256), "application/x-hdf5",
-                            [&](Response& out, std::uint64_t offset, std::uint64_t length) {
-                                out.file = FileSlice{file, offset, length};
-                            });
+        const auto s = complete_snapshot(ctx, p.at(0), dir, name);
+        if (!s) return not_found("no snapshot '" + name + "' recorded for this job");
+        Response r = file_response(req, dir / name, s->size, s->sha256, "application/x-hdf5");
         r.set("Content-Disposition", "attachment; filename=\"" + name + "\"");
         return r;
     }
@@ -351,9 +341,34 @@ Response get_snapshot_file(Context& ctx, const Request& req, const Params& p) {
     auto text = read_file(dir / name);
     if (!text) return not_found("no file '" + name + "' for this job yet");
     const std::string body = record ? complete_lines(*text) : std::move(*text);
-    return ranged(req, body.size(), strong_etag(sha256_hex(body)),
-                  record ? std::string(record->content_type) : std::string("application/xml"),
-                  [&](Response& out, std::uint64_t offset, std::uint64_t length) { out.body = body.substr(offset, length); });
+    return bytes_response(req, body, record ? std::string(record->content_type) : std::string("application/xml"));
+}
+
+// Rendered on the first request (at most previews.max_concurrent at once), then served from the job directory.
+Response get_preview(Context& ctx, const Request& req, const Params& p) {
+    auto j = find_job(ctx, req, p.at(0));
+    if (auto* r = std::get_if<Response>(&j)) return *r;
+    const auto name = snapshot_of_preview(p.at(1));
+    if (!name) return not_found("no preview '" + p.at(1).substr(0, 64) + "' (previews are N.png, N a snapshot's number)");
+    const fs::path dir = job_dir(ctx.config, p.at(0));
+    if (!complete_snapshot(ctx, p.at(0), dir, *name)) return not_found("no snapshot '" + *name + "' recorded for this job");
+    const fs::path png = preview_file(dir, *name);
+    std::error_code ec;
+    if (!fs::is_regular_file(png, ec)) {
+        const auto slot = ctx.render_slots->try_take(ctx.config.previews.max_concurrent);
+        if (!slot) {
+            Problem busy = problem(503, "service-unavailable", "Service unavailable",
+                                   "other previews are being rendered (previews.max_concurrent = " +
+                                       std::to_string(ctx.config.previews.max_concurrent) + "); retry in a second");
+            busy.headers = {{"Retry-After", "1"}};
+            return to_response(busy);
+        }
+        if (auto why = render_preview(ctx.config.previews, ctx.config.data, dir / *name, png))
+            return to_response(problem(503, "preview-unavailable", "Preview unavailable", *why));
+    }
+    const std::uint64_t size = fs::file_size(png, ec);
+    if (ec) return not_found("the preview of '" + *name + "' is gone (the job's data was deleted)");
+    return file_response(req, png, size, sha256_file_hex(png), "image/png");
 }
 
 Response get_log(Context& ctx, const Request& req, const Params& p) {

@@ -23,9 +23,11 @@ const std::vector<Route>& routes() {
         {"GET", {"v1", "jobs"}, list_jobs, "read"},
         {"POST", {"v1", "jobs"}, post_job, "submit"},
         {"GET", {"v1", "jobs", ":id"}, get_job, "read"},
+        {"GET", {"v1", "jobs", ":id", "spec"}, get_spec, "read"},
         {"DELETE", {"v1", "jobs", ":id"}, delete_job, "submit"},
         {"GET", {"v1", "jobs", ":id", "snapshots"}, list_snapshots, "read"},
         {"GET", {"v1", "jobs", ":id", "snapshots", ":file"}, get_snapshot_file, "read"},
+        {"GET", {"v1", "jobs", ":id", "previews", ":file"}, get_preview, "read"},
         {"GET", {"v1", "jobs", ":id", "log"}, get_log, "read"},
         {"GET", {"v1", "jobs", ":id", "diagnostics"}, get_diagnostics, "read"},
         {"POST", {"v1", "jobs", ":id", "retry"}, retry_job, "submit"},
@@ -131,6 +133,34 @@ Response with_instance(Response r, const Request& req) {
     return r;
 }
 
+Response answer(Context& ctx, Request& req) {
+    const auto segs = segments(req.path);
+    if (!segs) return with_instance(to_response(problem(400, "bad-request", "Bad request", "malformed percent-escape in the path")), req);
+    const Match m = find_route(*segs, req.method);
+    if (auto err = route_error(m, req)) return with_instance(*err, req);
+    if (*m.route->scope) {
+        const AuthResult a = ctx.auth.check(req.header("authorization"), m.route->scope);
+        if (a.outcome == AuthResult::Outcome::forbidden)
+            return with_instance(to_response(problem(403, "forbidden", "Missing scope",
+                                                     "the token '" + a.token_name + "' lacks the scope '" + m.route->scope + "'")),
+                                 req);
+        if (a.outcome != AuthResult::Outcome::allowed) return with_instance(unauthorised(a), req);
+        if (!a.token_name.empty()) req.caller = a.token_name;
+        req.admin = a.admin;
+    }
+    try {
+        Response r = m.route->handler(ctx, req, m.params);
+        if (req.method == "HEAD") r.head = true;
+        return with_instance(std::move(r), req);
+    } catch (const std::exception& e) {
+        const std::string id = random_hex(6);
+        std::cerr << "disphd: error " << id << " on " << req.method << " " << req.path << ": " << e.what() << std::endl;
+        Problem p = problem(500, "internal-error", "Internal server error", "the server failed; the log names error " + id);
+        p.extra["correlation_id"] = id;
+        return with_instance(to_response(p), req);
+    }
+}
+
 }  // namespace
 
 Response payload_too_large(const Context& ctx, const std::string& path) {
@@ -161,31 +191,9 @@ std::optional<Response> early_response(Context& ctx, const Request& req, std::op
 }
 
 Response handle(Context& ctx, Request& req) {
-    const auto segs = segments(req.path);
-    if (!segs) return with_instance(to_response(problem(400, "bad-request", "Bad request", "malformed percent-escape in the path")), req);
-    const Match m = find_route(*segs, req.method);
-    if (auto err = route_error(m, req)) return with_instance(*err, req);
-    if (*m.route->scope) {
-        const AuthResult a = ctx.auth.check(req.header("authorization"), m.route->scope);
-        if (a.outcome == AuthResult::Outcome::forbidden)
-            return with_instance(to_response(problem(403, "forbidden", "Missing scope",
-                                                     "the token '" + a.token_name + "' lacks the scope '" + m.route->scope + "'")),
-                                 req);
-        if (a.outcome != AuthResult::Outcome::allowed) return with_instance(unauthorised(a), req);
-        if (!a.token_name.empty()) req.caller = a.token_name;
-        req.admin = a.admin;
-    }
-    try {
-        Response r = m.route->handler(ctx, req, m.params);
-        if (req.method == "HEAD") r.head = true;
-        return with_instance(std::move(r), req);
-    } catch (const std::exception& e) {
-        const std::string id = random_hex(6);
-        std::cerr << "disphd: error " << id << " on " << req.method << " " << req.path << ": " << e.what() << std::endl;
-        Problem p = problem(500, "internal-error", "Internal server error", "the server failed; the log names error " + id);
-        p.extra["correlation_id"] = id;
-        return with_instance(to_response(p), req);
-    }
+    Response r = answer(ctx, req);
+    r.set("X-Content-Type-Options", "nosniff");   // every answer is what its Content-Type says
+    return r;
 }
 
 }  // namespace disph::server

@@ -44,6 +44,13 @@ struct Retention {
     double check_seconds = 3600;     // how often the server looks for expired jobs
 };
 
+// Rendering the PNG quick-looks of snapshots (docs/server.md, Previews).
+struct PreviewSettings {
+    std::filesystem::path python = "/usr/bin/python3";   // runs server/preview/render_preview.py (embedded)
+    double timeout_seconds = 10;    // below timeouts.handler_seconds, so that a slow render still gets its 503
+    int max_concurrent = 1;         // renders at once; one more request is 503 with Retry-After
+};
+
 struct TokenEntry {
     std::string name;
     std::string sha256;                 // hex digest of the token
@@ -61,6 +68,7 @@ struct Config {
     Timeouts timeouts;
     HealthThresholds health;
     Retention retention;
+    PreviewSettings previews;
     std::vector<TokenEntry> tokens;
 };
 

@@ -5,11 +5,13 @@
 #include "disph/server/config.hpp"
 #include "disph/server/http_types.hpp"
 #include "disph/server/metrics.hpp"
+#include "disph/server/preview.hpp"
 #include "disph/server/store.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -25,6 +27,7 @@ struct Context {
     std::function<std::uint64_t()> open_connections = [] { return std::uint64_t{0}; };
     std::function<int()> workers_alive = nullptr;              // empty: no worker pool (handler tests)
     std::function<int()> workers_busy = [] { return 0; };      // workers running a job
+    std::shared_ptr<RenderSlots> render_slots = std::make_shared<RenderSlots>();   // previews being rendered
 };
 
 using Params = std::vector<std::string>;   // the path segments matched by ":name" in the route
@@ -39,9 +42,11 @@ nlohmann::json job_json(const JobRecord& j);
 Response post_job(Context& ctx, const Request& req, const Params& p);
 Response list_jobs(Context& ctx, const Request& req, const Params& p);
 Response get_job(Context& ctx, const Request& req, const Params& p);
+Response get_spec(Context& ctx, const Request& req, const Params& p);       // the normalised spec
 Response delete_job(Context& ctx, const Request& req, const Params& p);
 Response list_snapshots(Context& ctx, const Request& req, const Params& p);
 Response get_snapshot_file(Context& ctx, const Request& req, const Params& p);   // GET and HEAD
+Response get_preview(Context& ctx, const Request& req, const Params& p);    // GET and HEAD: N.png of snapshot N
 Response get_log(Context& ctx, const Request& req, const Params& p);
 Response get_diagnostics(Context& ctx, const Request& req, const Params& p);
 Response retry_job(Context& ctx, const Request& req, const Params& p);
