@@ -6,8 +6,8 @@ file(READ ${DISPH_CONFIG_SCHEMA_FILE} DISPH_CONFIG_SCHEMA_TEXT)
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/src/config_schema_text.hpp.in
                ${CMAKE_CURRENT_BINARY_DIR}/generated/disph/server/config_schema_text.hpp @ONLY)
 
-# Text files compiled into disphd, so that it reads nothing from the source tree at run time: the preview
-# renderer (server/preview). Each becomes a std::string_view in
+# Text files compiled into disphd, so that it reads nothing from the source tree at run time: the web page
+# (server/web) and the preview renderer (server/preview). Each becomes a std::string_view in
 # generated/disph/server/embedded/SYMBOL.hpp, rewritten only when the file changed.
 function(disph_embed_text file symbol)
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${file})
@@ -22,6 +22,9 @@ function(disph_embed_text file symbol)
        "inline constexpr std::string_view ${symbol} = R\"disph_embedded(${_text})disph_embedded\";\n}\n")
   configure_file(${_header}.new ${_header} COPYONLY)
 endfunction()
+disph_embed_text(${CMAKE_CURRENT_SOURCE_DIR}/web/index.html index_html)
+disph_embed_text(${CMAKE_CURRENT_SOURCE_DIR}/web/app.js app_js)
+disph_embed_text(${CMAKE_CURRENT_SOURCE_DIR}/web/style.css style_css)
 disph_embed_text(${CMAKE_CURRENT_SOURCE_DIR}/preview/render_preview.py render_preview_py)
 
 file(GLOB _disph_server_src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)

@@ -2,6 +2,7 @@
 
 #include "disph/server/crypto.hpp"
 #include "disph/server/problem.hpp"
+#include "disph/server/web.hpp"
 
 #include <iostream>
 
@@ -34,6 +35,8 @@ const std::vector<Route>& routes() {
         {"DELETE", {"v1", "jobs", ":id", "data"}, delete_data, "submit"},
         {"POST", {"v1", "validate"}, post_validate, "read"},
         {"GET", {"v1", "schemas", "scenario"}, get_scenario_schema, "read"},
+        {"GET", {}, get_index, ""},
+        {"GET", {"static", ":file"}, get_static, ""},
         {"GET", {"healthz"}, get_health, ""},
         {"GET", {"v1", "healthz"}, get_health, ""},
         {"GET", {"metrics"}, get_metrics, "read"},
