@@ -17,6 +17,7 @@ target_include_directories(disph_client PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inclu
 target_link_libraries(disph_client PUBLIC nlohmann_json::nlohmann_json
                       PRIVATE disph_warnings Boost::headers OpenSSL::Crypto Threads::Threads)
 
-add_executable(disphctl apps/disphctl.cpp apps/job_commands.cpp apps/spec_commands.cpp apps/fetch_command.cpp)
+add_executable(disphctl apps/disphctl.cpp apps/job_commands.cpp apps/spec_commands.cpp apps/fetch_command.cpp
+               apps/preview_command.cpp)
 target_link_libraries(disphctl PRIVATE disph_client disph_scenario disph_warnings CLI11::CLI11)
 set_target_properties(disphctl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

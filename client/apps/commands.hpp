@@ -41,12 +41,19 @@ struct FetchArgs {
     std::string file;                        // one file only
 };
 
+struct PreviewArgs {
+    std::string id;
+    std::optional<std::uint64_t> snapshot;   // the newest when not given
+    std::filesystem::path out;               // default ./ID-snapshot_NNNN.png
+};
+
 int submit_job(Context& ctx, const SubmitArgs& args);
 int show_status(Context& ctx, const std::string& id, bool watch);
 int list_jobs(Context& ctx, const std::string& state, int limit);
 int cancel_job(Context& ctx, const std::string& id);
 int show_log(Context& ctx, const std::string& id);
 int fetch_job(Context& ctx, const FetchArgs& args);
+int save_preview(Context& ctx, const PreviewArgs& args);
 int validate_spec(Context& ctx, const std::string& spec, const std::vector<std::string>& sets);
 int show_schema(Context& ctx);
 int show_health(Context& ctx);

@@ -94,6 +94,13 @@ int main(int argc, char** argv) {
     fetch_cmd->add_option("--dir", fetch.dir, "target directory (default ./ID)");
     fetch_cmd->add_option("--file", fetch.file, "only this file, e.g. snapshot_0003.hdf5");
 
+    PreviewArgs preview;
+    std::uint64_t preview_snapshot = 0;
+    auto* preview_cmd = app.add_subcommand("preview", "save the PNG quick-look of a snapshot: material, temperature and density maps");
+    preview_cmd->add_option("ID", preview.id, "job id")->required();
+    auto* preview_n = preview_cmd->add_option("N", preview_snapshot, "snapshot number (default: the newest)");
+    preview_cmd->add_option("--out", preview.out, "PNG file to write (default ./ID-snapshot_NNNN.png)");
+
     auto* logs_cmd = app.add_subcommand("logs", "print a job's log");
     logs_cmd->add_option("ID", id, "job id")->required();
 
@@ -137,6 +144,10 @@ int main(int argc, char** argv) {
         if (*cancel_cmd) return cancel_job(ctx, id);
         if (*fetch_cmd) return fetch_job(ctx, fetch);
         if (*logs_cmd) return show_log(ctx, id);
+        if (*preview_cmd) {
+            if (*preview_n) preview.snapshot = preview_snapshot;
+            return save_preview(ctx, preview);
+        }
         if (*validate_cmd) return validate_spec(ctx, spec, sets);
         if (*schema_cmd) return show_schema(ctx);
         if (*health_cmd) return show_health(ctx);

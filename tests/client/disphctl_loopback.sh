@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # disphctl against a real disphd on an ephemeral loopback port: submit --wait, status, list, logs,
-# idempotent submit, cancel, fetch with resumed downloads (sha256 checked), validate with an error,
+# idempotent submit, cancel, fetch with resumed downloads (sha256 checked), preview, validate with an error,
 # schema, exit statuses, a 429 retried into one job, authentication (exit 4), and the OpenAPI
 # document's operations answered by the server.
 # usage: disphctl_loopback.sh DISPHCTL DISPHD SOURCE_DIR WORK_DIR GROUP
@@ -142,6 +142,19 @@ expect 0 "fetch --file with a stale ETag" -- "${ctl[@]}" fetch "$id" --dir "$out
 contains out "$first_snap  $size bytes  downloaded, sha256 ok" "If-Range mismatch -> whole file (200)"
 verify >/dev/null && pass "files still match" || fail "files differ after the .part cases"
 expect 1 "fetch --file of an unknown file" -- "${ctl[@]}" fetch "$id" --dir "$out" --file snapshot_9999.hdf5
+
+# --- preview -------------------------------------------------------------------------------------
+newest=$($py -c 'import json,sys; print(json.load(open(sys.argv[1]))["snapshots"][-1]["name"][:-5])' "$work/listing.json")
+expect 0 "preview of the newest snapshot into the current directory" -- env -C "$work" "${ctl[@]}" preview "$id"
+is_png() { $py -c 'import sys; d=open(sys.argv[1],"rb").read(); sys.exit(not (d[:8]==b"\x89PNG\r\n\x1a\n" and len(d)>10000))' "$1"; }
+is_png "$work/$id-$newest.png" && pass "$id-$newest.png is a PNG of $(stat -c %s "$work/$id-$newest.png") bytes" \
+  || fail "no PNG at $work/$id-$newest.png: $(cat "$work/out")"
+expect 0 "preview of snapshot 0 with --out" -- "${ctl[@]}" preview "$id" 0 --out "$work/first.png"
+curl -fsS -o "$work/first-curl.png" "$url/v1/jobs/$id/previews/0.png"
+is_png "$work/first.png" && cmp -s "$work/first.png" "$work/first-curl.png" && pass "the saved preview is the server's PNG" \
+  || fail "the saved preview differs from GET /v1/jobs/$id/previews/0.png"
+expect 1 "preview of a snapshot the job does not have" -- "${ctl[@]}" preview "$id" 999
+contains err "404" "404 printed"
 
 # --- cancel, exit 3 -------------------------------------------------------------------------------
 expect 0 "submit a long job" -- "${ctl[@]}" submit "$work/long.json"
