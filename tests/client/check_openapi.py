@@ -122,9 +122,10 @@ class NoRedirect(urllib.request.HTTPRedirectHandler):
 def live_checks(doc, server, job, source):
     opener = urllib.request.build_opener(NoRedirect)
     scenario = json.loads((source / "schemas/scenario.schema.json").read_text())
-    resolver = jsonschema.RefResolver("", doc, store={"scenario.schema.json": scenario})
+    # jsonschema resolves the $ref of #/components/schemas/Scenario against the scope "/": both names lead there.
+    resolver = jsonschema.RefResolver("", doc, store={"scenario.schema.json": scenario, "/scenario.schema.json": scenario})
     for method, path, _, op in operations(doc):
-        url = server + path.replace("{id}", job).replace("{file}", "snapshots.xmf")
+        url = server + path.replace("{id}", job).replace("{file}", "snapshots.xmf").replace("{n}", "0")
         body = b"{}" if method == "POST" else None
         request = urllib.request.Request(url, data=body, method=method,
                                          headers={"Content-Type": "application/json"} if body else {})
