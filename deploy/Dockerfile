@@ -1,7 +1,8 @@
 # syntax=docker/dockerfile:1
 # disph job server image: a Debian 12 build stage with the -dev packages, a slim runtime stage with
 # only the shared libraries the programs load (deploy/check_dockerfile.py checks that list against
-# `ldd build/disphd`). Build from the repository root:  docker build -f deploy/Dockerfile -t disph .
+# `ldd build/disphd`) and the Python packages the snapshot previews import (docs/server.md, Previews).
+# Build from the repository root:  docker build -f deploy/Dockerfile -t disph .
 # Pin the bases by digest for a release (debian:bookworm@sha256:...).
 
 FROM debian:bookworm AS build
@@ -24,6 +25,7 @@ FROM debian:bookworm-slim AS runtime
 RUN apt-get update \
  && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
       libstdc++6 libgcc-s1 libgomp1 libhdf5-103-1 libsqlite3-0 libssl3 libmuparser2v5 \
+      python3-matplotlib python3-scipy python3-h5py \
  && rm -rf /var/lib/apt/lists/* \
  && useradd --system --uid 10001 --user-group --home-dir /var/lib/disph --create-home disph
 COPY --from=build /opt/disph /opt/disph
