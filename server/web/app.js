@@ -180,7 +180,7 @@ function summary(job) {
     ["State", stateBadge(job.state)],
     ["Progress", progressCell(job)],
     ["Simulation time", `${fmt(p.time)} s of ${p.t_end ? fmt(p.t_end) + " s" : "–"}`],
-    ["Step", `${p.step} (dt ${fmt(p.dt)} s${p.limiter ? ", " + p.limiter : ""})`],
+    ["Step", p.dt > 0 ? `${p.step} (dt ${fmt(p.dt)} s${p.limiter ? ", " + p.limiter : ""})` : String(p.step)],
     ["Particles", `${job.particles.fluid} fluid, ${job.particles.wall} wall`],
     ["Message", job.message + (job.reason ? ` (reason: ${job.reason})` : "")],
     ["Created", job.created],
