@@ -145,7 +145,7 @@ class Job:
 
     def snapshots(self):
         """The snapshots written so far: dicts with ``name``, ``size``, ``sha256``, ``time`` (s), ``step``,
-        ``href`` and ``xmf``."""
+        ``href``, ``xmf`` and ``preview`` (the URL of its PNG quick-look)."""
         return self.client._http.call("GET", self._path + "/snapshots")["snapshots"]
 
     def diagnostics(self):
