@@ -21,3 +21,11 @@ endfunction()
 disph_loopback_tests(disphd_loopback.py server.loopback lifecycle bad-input crash concurrency downloads auth shutdown limits)
 disph_loopback_tests(disphd_hardening.py server.hardening hostile-json costly-specs validate-cost handler-timeout stuck-queue job-data rate-limit worker-faults data-lock restarts disk-full output-quota
                      permissions ownership http-protocol slowloris kill-cycles)
+
+# The web page in Debian's headless Chromium against a live disphd: the DOM after a short job, a screenshot, the
+# token prompt (label browser, about 30 s; skipped, exit 77, where chromium is missing or cannot start).
+add_test(NAME server.browser.page
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/web_browser.py $<TARGET_FILE:disphd> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/work page)
+set_tests_properties(server.browser.page PROPERTIES LABELS "browser" TIMEOUT 300 SKIP_RETURN_CODE 77
+                     ENVIRONMENT "OMP_NUM_THREADS=1")
