@@ -117,6 +117,7 @@ def main(snapshot, out):
         ax.set_ylabel(f"{'y' if dim == 2 else 'z'} [{unit}]")
         ax.set_facecolor("#dddddd")  # no particle near: a free surface, a void
     fig.savefig(out, format="png", dpi=100)
+    print(f"{out}: {run}, t = {time:.6g} s, step {step}, {len(pos)} fluid particles, {where}")
 
 
 if __name__ == "__main__":

@@ -29,3 +29,10 @@ add_test(NAME server.browser.page
                  ${CMAKE_CURRENT_BINARY_DIR}/work page)
 set_tests_properties(server.browser.page PROPERTIES LABELS "browser" TIMEOUT 300 SKIP_RETURN_CODE 77
                      ENVIRONMENT "OMP_NUM_THREADS=1")
+
+# The preview renderer itself on the 2-D and 3-D sample snapshots that tests/compat writes.
+add_test(NAME server.preview.render
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/render_preview_check.py ${PROJECT_SOURCE_DIR}
+                 ${PROJECT_BINARY_DIR}/tests/compat/samples ${CMAKE_CURRENT_BINARY_DIR}/work/render-preview)
+set_tests_properties(server.preview.render PROPERTIES FIXTURES_REQUIRED disph_compat_samples LABELS "server"
+                     TIMEOUT 120)
