@@ -197,6 +197,12 @@ TEST_CASE("Config files are validated against the schema", "[server][config]") {
     REQUIRE(c.workers == 2);
     REQUIRE(c.limits.max_particles == 10);
     REQUIRE(c.timeouts.write_seconds == 5);
+    apply_config(c, {{"previews", {{"python", "/opt/py/bin/python3"}, {"timeout_seconds", 4}, {"max_concurrent", 2}}}});
+    REQUIRE(c.previews.python == "/opt/py/bin/python3");
+    REQUIRE(c.previews.timeout_seconds == 4);
+    REQUIRE(c.previews.max_concurrent == 2);
+    REQUIRE_THROWS_WITH(apply_config(c, {{"previews", {{"python", "python3"}}}}), Catch::StartsWith("/previews/python: "));
+    REQUIRE_THROWS_WITH(apply_config(c, {{"previews", {{"max_concurrent", 3}}}}), Catch::StartsWith("/previews/max_concurrent: "));
     // The same messages as for scenario specs: pointer, rule, offending value; unknown keys named.
     REQUIRE_THROWS_WITH(apply_config(c, {{"workers", 0}}), Catch::StartsWith("/workers: ") && Catch::Contains("(value: 0)"));
     REQUIRE_THROWS_WITH(apply_config(c, {{"colour", 0}}), Catch::Equals("/colour: unknown key 'colour'"));

@@ -48,7 +48,7 @@ struct Retention {
 struct PreviewSettings {
     std::filesystem::path python = "/usr/bin/python3";   // runs server/preview/render_preview.py (embedded)
     double timeout_seconds = 10;    // below timeouts.handler_seconds, so that a slow render still gets its 503
-    int max_concurrent = 1;         // renders at once; one more request is 503 with Retry-After
+    int max_concurrent = 1;         // renders at once (at most 2, the handler pool); one more is 503 + Retry-After
 };
 
 struct TokenEntry {
