@@ -1,4 +1,4 @@
-// Running a helper program with a deadline: an argv array (no shell, no PATH search), nothing inherited.
+// Running another program with a deadline: an argv array (no shell, no PATH search), nothing inherited.
 #pragma once
 
 #include <string>
