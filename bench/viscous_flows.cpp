@@ -51,7 +51,7 @@ int main(int argc, char** argv) {
         {" (plain sums)", {"/numerics/laplacian_normalisation=false"}},
         {" (old numerics)",
          {"/numerics/shifting=false", "/numerics/gradient_correction=false", "/numerics/pressure_force=\"absolute\"",
-          "/numerics/wall_clearance=0"}}};
+          "/numerics/wall_clearance=0", "/numerics/density_diffusion=0"}}};
     for (const auto& [suffix, sets] : ablations)
         for (int n = 10; n <= std::min(n_max, 40); n *= 2) {
             rows.push_back({"poiseuille" + suffix, n, test::channel_error(test::Flow::poiseuille, n, sets)});
@@ -97,9 +97,9 @@ int main(int argc, char** argv) {
        << "Written by `build/bench/disph-viscous-flows` (bench/viscous_flows.cpp); numbers below are from that run.\n"
        << "Scenes and analytic answers: tests/support/viscous_flows.hpp (docs/numerics-notes.md §4.5, §4.6). 2-D, Wendland C2,\n"
        << "h = 1.3 Δx, disph-smoothed, no artificial viscosity, Tait liquid on the square lattice the scenes ask for, the\n"
-       << "default numerics otherwise (docs/physics.md, \"Default numerics\": gradient correction, shifting and, in the\n"
-       << "channels, which the fluid fills and closes, the relative pressure force); \"old numerics\" rows switch those\n"
-       << "off (shifting, correction, absolute force, wall clearance 0). n particles across the channel/slab,\n"
+       << "default numerics otherwise (docs/physics.md, \"Default numerics\": gradient correction, shifting, density\n"
+       << "diffusion and, in the channels, which the fluid fills and closes, the relative pressure force); \"old\n"
+       << "numerics\" rows switch those off (absolute force, wall clearance 0). n particles across the channel/slab,\n"
        << "8 along the periodic direction. Error: RMS over particles of (numerical − series)/scale, the largest of\n"
        << "the three sample times (channel: t = 0.1, 0.3, 1 L²/ν, scale v_max; slab: κt/L² = 0.02, 0.05, 0.1,\n"
        << "scale T0 − Tb). Order: log2 of the error ratio between successive resolutions.\n\n"
@@ -143,7 +143,7 @@ int main(int argc, char** argv) {
        << "the channel flows a little at n = 40 and remove the stall at n = 80 (the old numerics measured 9.7e-4 for\n"
        << "Poiseuille and 1.1e-4 for Couette there). Switched off one at a time (2026-12-20, Poiseuille at 40): shifting\n"
        << "accounts for 9.2e-4 → 7.6e-4 and the relative pressure force for 9.2e-4 → 7.3e-4; the gradient correction\n"
-       << "changes it by less than 0.1 %. Conduction in the slab does not move.\n\n"
+       << "and the density diffusion (the density is uniform) change it by less than 0.1 %. The slab does not move.\n\n"
        << "| case | error at 40, defaults | old numerics | defaults / old |\n|---|---|---|---|\n";
     for (const std::string c : {"poiseuille", "couette", "slab-conduction"})
         md << "| " << c << " | " << fmt(error_at(c, 40)) << " | " << fmt(error_at(c + " (old numerics)", 40)) << " | "

@@ -32,3 +32,14 @@ TEST_CASE("Variable inertia: η = 1e19 Couette flow matches the series and the e
     CHECK(std::abs(vim.rms / explicit_run.rms - 1.0) < 0.01);
     CHECK(std::abs(static_cast<double>(vim.steps) / static_cast<double>(explicit_run.steps) - 1.0) < 0.01);
 }
+
+TEST_CASE("Variable inertia at ξ = 1e17 with the default numerics: the density diffusion follows the slower sound",
+          "[verification][viscosity]") {
+    // The same flow with steps of 5e7 s. The density diffusion's δ h c must use the system's sound speed c/√ξ:
+    // with c itself each step is √ξ times too strong, and the run blew up with a negative density at step 4.
+    // The particles move 100 m (0.02 Δx) over the run, so the error is the explicit run's (7.0e-4) to within a
+    // few per cent (measured 6.99e-4); 1e-3 as above.
+    const test::ProfileError vim = mantle_couette(1e17);
+    std::cout << "mantle couette rms error at xi = 1e17: " << vim.rms << " (" << vim.steps << " steps)\n";
+    CHECK(vim.rms < 1e-3);
+}

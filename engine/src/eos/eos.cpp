@@ -33,28 +33,37 @@ ValidRange Eos::valid_range() const {
     return {0.5 * rho0, 3.0 * rho0, 0.0, std::numeric_limits<double>::max()};
 }
 
-void Eos::throw_out_of_range(double rho, double T) const {
+namespace {
+
+// "<name>: <what> (<the valid range>)" as a RangeError, the numbers of `what` to 8 digits.
+template <class Write>
+[[noreturn]] void throw_range_error(const Eos& eos, Write what) {
     std::ostringstream os;
     os.precision(8);
-    os << name() << ": state rho = " << rho << " kg/m^3, T = " << T << " K is outside the valid range ("
-       << describe_range(valid_range()) << ")";
+    os << eos.name() << ": ";
+    what(os);
+    os << " (" << describe_range(eos.valid_range()) << ")";
     throw RangeError(os.str());
+}
+
+}  // namespace
+
+void Eos::throw_out_of_range(double rho, double T) const {
+    throw_range_error(*this, [&](std::ostream& os) {
+        os << "state rho = " << rho << " kg/m^3, T = " << T << " K is outside the valid range";
+    });
 }
 
 void Eos::throw_no_density(double P, double T) const {
-    std::ostringstream os;
-    os.precision(8);
-    os << name() << ": no density gives P = " << P << " Pa at T = " << T << " K within the valid range ("
-       << describe_range(valid_range()) << ")";
-    throw RangeError(os.str());
+    throw_range_error(*this, [&](std::ostream& os) {
+        os << "no density gives P = " << P << " Pa at T = " << T << " K within the valid range";
+    });
 }
 
 void Eos::throw_no_temperature(double rho, double u) const {
-    std::ostringstream os;
-    os.precision(8);
-    os << name() << ": no temperature gives u = " << u << " J/kg at rho = " << rho << " kg/m^3 within the valid range ("
-       << describe_range(valid_range()) << ")";
-    throw RangeError(os.str());
+    throw_range_error(*this, [&](std::ostream& os) {
+        os << "no temperature gives u = " << u << " J/kg at rho = " << rho << " kg/m^3 within the valid range";
+    });
 }
 
 double Eos::temperature_from_rho_u(double rho, double u) const {

@@ -337,9 +337,11 @@ void Simulation<Dim>::disph_continuity_Y() {
         p_over_y2_[i] = p_.P[i] / (y * y);
     }
     if (sc_.numerics.density_diffusion > 0.0) {
+        // δ h c with the sound speed of the equations solved: with the variable inertia factor ξ it is c/√ξ (the
+        // CFL step is √ξ times longer), so the term keeps its strength per step, δ C_CFL, at any ξ.
+        const double delta = sc_.numerics.density_diffusion / std::sqrt(sc_.numerics.inertia_factor);
         kernels::with_kernel<Dim>(sc_.numerics.kernel, [&](auto K) {
-            hydro::density_diffusion_pass<Dim, decltype(K)>(p_, neighbors_, box_, sc_.numerics.density_diffusion,
-                                                            density_gradient_, p_.drhodt);
+            hydro::density_diffusion_pass<Dim, decltype(K)>(p_, neighbors_, box_, delta, density_gradient_, p_.drhodt);
         });
     }
     if (smoothed && !walls_.empty()) update_wall_smoothed_pressure(walls_, box_, p_, wall_options(), sc_.numerics.kernel);
