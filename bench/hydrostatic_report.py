@@ -85,8 +85,8 @@ cubic lattice, so its walls are the same as before.
    h = 1.3Δx (docs/uniform-pressure.md §4); its e-folding time scales with Δx/c_s, so finer runs of the
    same duration see more of it.
 4. **Closed tank (lid at 1 GPa).** The lid fixes the column's height, so the settling offset is gone. ③
-   with the relative pressure force (the default in a closed container) converges: 4.5 / 3.0 / 1.4 % at
-   16 / 32 / 64 rows (orders 0.6 and 1.1). With the absolute pressure (the previous version of this page,
+   with the relative pressure force (the default in a closed container) converges: 4.6 / 3.1 / 1.4 % at
+   16 / 32 / 64 rows (orders 0.6 and 1.2; 4.5 / 3.0 / 1.4 % before the density diffusion became a default). With the absolute pressure (the previous version of this page,
    before the relative force existed) it stalled at 2.3 / 2.0 / 2.0 %: better at 16 and 32 rows, worse at 64. ④ keeps
    the absolute pressure (`auto` leaves it alone: with the relative force it stopped at 16 rows) and
    measures 1.3 / 1.1 / 1.1 %, order ≈ 0 from 32 rows on (pressure noise of the rearranging lattice).
