@@ -67,11 +67,13 @@ SLOSH = ("../../bench/stability-scenes/slosh-free-surface-2d.json", [])
 
 
 def old_numerics(base):
-    """The numerics before the wall guard's clearance, particle shifting, the gradient correction and the
-    hexagonal default: the overrides that restore them on a base scene (every region on the cubic lattice)."""
+    """The numerics before the wall guard's clearance, particle shifting, the gradient correction, the density
+    diffusion and the hexagonal default: the overrides that restore them on a base scene (every region on the
+    cubic lattice)."""
     with open(os.path.join(EXAMPLES, base[0])) as f:
         n = len(json.load(f)["regions"])
-    return ["/numerics/shifting=false", "/numerics/gradient_correction=false", "/numerics/wall_clearance=0"] + \
+    return ["/numerics/shifting=false", "/numerics/gradient_correction=false", "/numerics/wall_clearance=0",
+            "/numerics/density_diffusion=0"] + \
         ["/regions/%d/lattice=\"cubic\"" % i for i in range(n)]
 
 
@@ -513,20 +515,21 @@ SECTION_NOTES = {
         "* The liquid under an empty space in the closed box (the slosh) was unstable at its surface with either "
         "numerics, and the defaults stopped with `eos-range` (ρ < 0) at step 6685: the surface particles were "
         "stretched below the pressure floor. With the density held at the floor's (docs/physics.md, \"Free surface "
-        "and p ≤ 0\") both numerics finish (max Mach 0.02 and 0.026). The last mean pressure (2473 Pa at the "
-        "start, 1527 Pa at step 20 000 with the defaults, 2746 Pa with the old numerics) is not a loss but one sample "
-        "of a growing oscillation: the column's quarter-wave sound mode (10 Hz = c0/4H) swings the mean pressure by "
-        "±190 Pa in the first half second and by ±1100 Pa after 3 s with the defaults, while its 0.5 s averages stay "
-        "at 2520–2660 Pa; without shifting the swing stays at ±200–370 Pa. The same column with no start velocity "
-        "gains kinetic energy from nothing (0.0014 J/m at step 100, 0.42 at step 2000, 0.91 at 3.6 s; 0.07 without "
-        "shifting): shifting feeds the column's sound modes (most of it near the free surface: with the full shift only "
-        "where λ > 0.99 the energy at 3.6 s is a third), and the continuity equation does not damp them. The δ-SPH density diffusion (docs/physics.md, \"Density diffusion\", off by default) "
-        "removes it: 8.5e-4 J/m at step 2000 at rest, a swing of ±30–40 Pa in the slosh "
-        "(tests/verification/free_surface_at_rest.cpp).",
-        "* The guard: with the defaults it stops at most one particle in a step (the cavity in 107 of 20 000 steps, "
-        "no other scene); with the old numerics (clearance 0) it stops up to 42 at once in the cavity, in 19 097 of "
-        "its 20 000 steps.",
-        "* With the old numerics the diapir hardly moves (largest speed 1e-2 m/s, against 5e-2 m/s with the "
+        "and p ≤ 0\") both numerics finish. Before the density diffusion became a default, the defaults' last mean "
+        "pressure (2473 Pa at the start, 1527 Pa at step 20 000) was one sample of a growing oscillation: the "
+        "column's quarter-wave sound mode (10 Hz = c0/4H) swung the mean pressure by ±190 Pa in the first half "
+        "second and by ±1100 Pa after 3 s, while its 0.5 s averages stayed at 2520–2660 Pa. The same column with no "
+        "start velocity gained kinetic energy from nothing (0.0014 J/m at step 100, 0.42 at step 2000, 0.91 at 3.6 s; "
+        "0.07 without shifting): shifting feeds the column's sound modes (most of it near the free surface: with the "
+        "full shift only where λ > 0.99 the energy at 3.6 s is a third), and the continuity equation does not damp "
+        "them. With the δ-SPH density diffusion of today's defaults (docs/physics.md, \"Density diffusion\") the "
+        "mean pressure goes from 2473 to 2476 Pa, swinging by ±27 Pa over the last eighth of the run, max Mach 0.011 "
+        "(0.02 before), and the column at rest keeps 8.5e-4 J/m at step 2000 "
+        "(tests/verification/free_surface_at_rest.cpp); the old numerics go from 2463 to 2746 Pa (±392 Pa).",
+        "* The guard: with the defaults it stops at most one particle in a step (the cavity in 345 of 20 000 steps, "
+        "107 before the density diffusion; no other scene); with the old numerics (clearance 0) it stops up to 42 at "
+        "once in the cavity, in 19 097 of its 20 000 steps.",
+        "* With the old numerics the diapir hardly moves (largest speed 1e-2 m/s, against 3e-2 m/s with the "
         "defaults): the square lattice's shear stiffness holds the Rayleigh–Taylor growth back (docs/rti.md).",
         "* The seiche's start transient with the cubic walls (one particle at 0.78 m/s at step 12, max Mach 0.037) is "
         "gone with walls on the fluid's lattice: max Mach 0.0055 over 2000 steps."],
