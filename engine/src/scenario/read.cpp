@@ -235,7 +235,7 @@ void read_adaptive_defaults(const json& j, Scenario& s) {
     if (!j.contains("shifting")) n.shifting = liquid;
     if (!j.contains("density_diffusion"))
         n.density_diffusion =
-            liquid && (n.scheme == Scheme::disph_smoothed || n.scheme == Scheme::disph_raw) ? density_diffusion_default : 0.0;
+            liquid && has_continuity_equation(n.scheme) ? density_diffusion_default : 0.0;
 }
 
 }  // namespace

@@ -241,8 +241,7 @@ void check_gradient_correction(const Scenario& s) {
 
 // The term is added to the continuity equation: the other schemes have none (their ρ follows the positions).
 void check_density_diffusion(const Scenario& s) {
-    if (s.numerics.density_diffusion > 0.0 && s.numerics.scheme != Scheme::disph_smoothed &&
-        s.numerics.scheme != Scheme::disph_raw)
+    if (s.numerics.density_diffusion > 0.0 && !has_continuity_equation(s.numerics.scheme))
         throw SpecError("/numerics/density_diffusion",
                         "needs a continuity scheme (disph-smoothed or disph-raw): ssph and disph-iterative compute the "
                         "density from the particle positions");

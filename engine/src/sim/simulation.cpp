@@ -609,7 +609,7 @@ void Simulation<Dim>::shift(double dt) {
 // ρ is a state variable of the continuity schemes only; the others compute it from the positions.
 template <int Dim>
 bool Simulation<Dim>::continuity_density() const {
-    return disph_ && sc_.numerics.scheme != Scheme::disph_iterative;
+    return has_continuity_equation(sc_.numerics.scheme);
 }
 
 template <int Dim>

@@ -40,6 +40,9 @@ inline constexpr double density_diffusion_default = 0.1;  // δ of the δ-SPH pa
 
 enum class Scheme { ssph, disph_iterative, disph_smoothed, disph_raw };
 
+// ③ and ④ integrate ρ (a continuity equation); SSPH and ① compute it from the positions.
+constexpr bool has_continuity_equation(Scheme s) { return s == Scheme::disph_smoothed || s == Scheme::disph_raw; }
+
 // A scalar initial field: a constant or a muparser expression of x, y, z (and named constants).
 struct FieldSpec {
     double value = 0.0;
